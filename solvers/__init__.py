@@ -1,0 +1,1 @@
+"""Lean time-domain solvers that check the theory's predictions."""

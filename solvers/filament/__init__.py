@@ -1,0 +1,34 @@
+"""Deterministic slender-body dynamics of one inextensible elastic filament.
+
+>>> from solvers.filament import Scene, Resolution, simulate, MidpointTangent
+>>> scene = Scene(flow="shear", mu_bar=10.0, time_unit="flow")
+>>> result = simulate(scene, Resolution(N=17, dt=1e-2), t_end=0.1)
+>>> result.steps
+10
+
+Layout: :mod:`.scene` (what is simulated), :mod:`.flows`, :mod:`.grid` (finite
+differences), :mod:`.hydrodynamics` (slender-body operators), :mod:`.model` (the discrete
+equations), :mod:`.solver` (BDF2 time stepping), :mod:`.observers` (trackers).
+"""
+
+from .errors import SolverError
+from .flows import CallableFlow, Flow, PlanarExtension, Shear, TaylorGreen
+from .grid import Grid
+from .observers import (
+    CentreOfMass,
+    GyrationOrientation,
+    LengthError,
+    MidpointTangent,
+    Observer,
+    State,
+    Trajectory,
+)
+from .scene import CosinePerturbation, CurveShape, Gravity, Scene, StraightFilament
+from .solver import Resolution, SimulationResult, default_penalty, simulate
+
+__all__ = [
+    "CallableFlow", "CentreOfMass", "CosinePerturbation", "CurveShape", "Flow", "Gravity", "Grid",
+    "GyrationOrientation", "LengthError", "MidpointTangent", "Observer", "PlanarExtension",
+    "Resolution", "Scene", "Shear", "SimulationResult", "SolverError", "State",
+    "StraightFilament", "TaylorGreen", "Trajectory", "default_penalty", "simulate",
+]

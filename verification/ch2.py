@@ -1,0 +1,198 @@
+"""Chapter 2 claims: a filament in shear and in extensional flow (sections 2.5.1, 2.6.1).
+
+The solver is the local slender-body model of section 2.5.1 (eq. 2.27), as in the
+thesis's simulations of these figures, with epsilon = 0.01.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from theory.extension import stretched_tension
+from theory.shear import rod_angle, rod_tension
+
+from .registry import Part, claim, figure
+from .runs import extension_steady, shear_rotation
+
+EPSILON = 0.01
+ROD_MU_BAR = 100.0            # nearly rigid: bending relaxes 100x faster than the shear
+ROD_ANGLES = {"17pi18": 17 * np.pi / 18, "10pi18": 10 * np.pi / 18}   # thesis fig. 2.5
+ROD_T_END = 20.0
+BUCKLING_MU_BAR = {"high": 4e5, "low": 1e3}                        # thesis fig. 2.6
+BUCKLING_T_END = 12.0         # 17pi/18 -> about pi/18: one half-turn
+STRAIGHT_R = 0.99             # end-to-end distance below this: buckled
+TENSION_DEPARTURE = 0.2       # tension off the rigid parabola by more than this: departed
+
+ROD = {"quick": {"N": 17, "dt": 1e-2}, "paper": {"N": 256, "dt": 1e-4}}
+BUCKLING = {"quick": {"N": 64, "dt": 1e-3}, "paper": {"N": 256, "dt": 1e-4}}
+EXTENSION = {"quick": {"N": 17, "dt": 1e-4}, "paper": {"N": 256, "dt": 1e-5}}
+
+
+def _rod_run(res, theta0):
+    return shear_rotation(ROD_MU_BAR, theta0, res["N"], res["dt"], ROD_T_END)
+
+
+def _rod_angle(run, theta0):
+    """Gyration-tensor orientation [eq. 2.32] on the branch of theta0 (it is mod pi)."""
+    angle = run.gyration_angle
+    return angle + np.pi * np.round((theta0 - angle[0]) / np.pi)
+
+
+def _worst(predicted, measured):
+    i = int(np.argmax(np.abs(np.asarray(measured) - np.asarray(predicted))))
+    return float(np.ravel(predicted)[i]), float(np.ravel(measured)[i])
+
+
+@claim("ch2.shear.rod-angle", reference="thesis eq. 2.30, fig. 2.5", resolutions=ROD,
+       trade=[{"N": 17, "dt": dt} for dt in (8e-2, 4e-2, 2e-2, 1e-2, 5e-3)])
+def rod_angle_claim(res):
+    """A nearly rigid straight filament in shear rotates as theta = acot(t + cot theta0)."""
+    parts = []
+    for suffix, theta0 in ROD_ANGLES.items():
+        run = _rod_run(res, theta0)
+        predicted, measured = _worst(rod_angle(run.t, theta0), _rod_angle(run, theta0))
+        parts.append(Part(
+            suffix=suffix, quantity=f"theta(t), t in [0, {ROD_T_END:g}], worst point "
+            "(scale: theta0)", predicted=predicted, measured=measured, scale=theta0,
+            tolerance=1e-3, reason="BDF2 time-stepping error O(dt^2), ~1e-4 rad at dt = 1e-2 "
+            "(see `trade`); a straight rod has no spatial error",
+            error_indicator=run.indicator(), resolution=run.resolution))
+    return parts
+
+
+@claim("ch2.shear.rod-tension", reference="thesis eq. 2.28, fig. 2.7 (dashed)",
+       resolutions=ROD, trade=[{"N": 17, "dt": dt} for dt in (4e-2, 2e-2, 1e-2, 5e-3)])
+def rod_tension_claim(res):
+    """The tension of a rigid rod in shear is the parabola mu_bar sin(2 theta) s(1-s)/8(c-1)."""
+    parts = []
+    for suffix, theta0 in ROD_ANGLES.items():
+        run = _rod_run(res, theta0)
+        theta = _rod_angle(run, theta0)
+        predicted = rod_tension(run.s[None, :], theta[:, None], ROD_MU_BAR, EPSILON)
+        p, m = _worst(predicted, run.tension)
+        parts.append(Part(
+            suffix=suffix, quantity="T(s, t) over the rotation, worst point (scale: max |T|)",
+            predicted=p, measured=m, scale=float(np.max(np.abs(predicted))), tolerance=5e-3,
+            reason="T is quadratic in s, solved exactly; but the BDF2 rotation leaves length "
+            "errors O(dt^2) (~2e-6 at dt = 1e-2) that the penalty (zeta/m)(1 - |x_s|^2) of "
+            "eq. 2.13 turns into a tension error ~1e-3 (zeta mu_bar = 2500); falls as dt^2",
+            error_indicator=run.indicator(), resolution=run.resolution))
+    return parts
+
+
+def _buckling_run(res, mu_bar):
+    return shear_rotation(mu_bar, ROD_ANGLES["17pi18"], res["N"], res["dt"], BUCKLING_T_END,
+                          amplitude=1e-4)
+
+
+def _buckling_measures(run, mu_bar):
+    """(min end-to-end distance, max relative departure of T from the rigid parabola)."""
+    R = np.linalg.norm(run.x[:, -1] - run.x[:, 0], axis=1)
+    theta = _rod_angle(run, ROD_ANGLES["17pi18"])
+    rigid = rod_tension(run.s[None, :], theta[:, None], mu_bar, EPSILON)
+    departure = np.max(np.abs(run.tension - rigid)) / np.max(np.abs(rigid))
+    return float(R.min()), float(departure)
+
+
+@claim("ch2.shear.buckling", reference="thesis section 2.5.1, figs. 2.6, 2.7",
+       resolutions=BUCKLING)
+def buckling_claim(res):
+    """At mu_bar = 4e5 a slightly perturbed filament buckles during its half-turn and its
+    tension departs from the rigid parabola; at mu_bar = 1e3 it stays straight."""
+    parts = []
+    for suffix, mu_bar in BUCKLING_MU_BAR.items():
+        run = _buckling_run(res, mu_bar)
+        R_min, departure = _buckling_measures(run, mu_bar)
+        expected = 1.0 if suffix == "high" else 0.0
+        note = f"min end-to-end distance {R_min:.4f}, max tension departure {departure:.3f}"
+        common = dict(predicted=expected, scale=1.0, tolerance=0.0, note=note,
+                      error_indicator=run.indicator(), resolution=run.resolution)
+        parts.append(Part(
+            suffix=f"{suffix}.shape", quantity=f"buckled at mu_bar = {mu_bar:g} (1: end-to-end "
+            f"distance drops below {STRAIGHT_R}; 0: stays straight)",
+            measured=float(R_min < STRAIGHT_R),
+            reason="qualitative prediction (figs. 2.6-2.7); perturbation 1e-4 cos(4 pi s): a "
+            "straight filament stays within 1e-6 of unit end-to-end distance", **common))
+        parts.append(Part(
+            suffix=f"{suffix}.tension", quantity=f"tension departs from eq. 2.28 by more than "
+            f"{TENSION_DEPARTURE:g} of its maximum at mu_bar = {mu_bar:g} (1) or not (0)",
+            measured=float(departure > TENSION_DEPARTURE),
+            reason="qualitative prediction (fig. 2.7); an unbuckled rod matches eq. 2.28 to "
+            "1e-3 (ch2.shear.rod-tension)", **common))
+    return parts
+
+
+@claim("ch2.extension.tension", reference="thesis eq. 2.38", resolutions=EXTENSION)
+def extension_tension_claim(res):
+    """A straight filament on the extensional axis carries T = mu_bar s(1-s)/4(c-1)."""
+    parts = []
+    for mu_bar in (1e2, 1e4):
+        run = extension_steady(mu_bar, res["N"], res["dt"], 10 * res["dt"])
+        predicted = stretched_tension(run.s, mu_bar, EPSILON)
+        p, m = _worst(predicted, run.tension[-1])
+        parts.append(Part(
+            suffix=f"mu{mu_bar:g}", quantity=f"T(s) at mu_bar = {mu_bar:g}, worst point "
+            "(scale: max T)", predicted=p, measured=m, scale=float(predicted.max()),
+            tolerance=1e-8, reason="quadratic tension: exact in the discrete tension "
+            "equation up to rounding", error_indicator=run.indicator(),
+            resolution=run.resolution))
+    return parts
+
+
+# -- figures -------------------------------------------------------------------------------
+def _plt():
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+@figure("fig2.5", title="Angle of a straight filament in shear (thesis fig. 2.5)")
+def fig2_5(fidelity):
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(5, 3.6))
+    for (label, theta0), marker in zip(ROD_ANGLES.items(), "os", strict=True):
+        run = _rod_run(ROD[fidelity], theta0)
+        t = np.linspace(0, ROD_T_END, 400)
+        ax.plot(t, rod_angle(t, theta0), "k-", lw=1)
+        every = max(1, len(run.t) // 25)
+        pretty = label.replace("pi", r"\pi/")
+        ax.plot(run.t[::every], _rod_angle(run, theta0)[::every], marker, mfc="none",
+                label=rf"$\theta_0 = {pretty}$")
+    ax.set(xlabel="$t$ (units of $1/\\dot\\gamma$)", ylabel=r"$\theta$")
+    ax.legend(title="simulation; lines: eq. 2.30")
+    fig.tight_layout()
+    return fig
+
+
+@figure("fig2.6", title="Buckling of a flexible filament in shear, mu_bar = 4e5 (fig. 2.6)")
+def fig2_6(fidelity):
+    plt = _plt()
+    run = _buckling_run(BUCKLING[fidelity], BUCKLING_MU_BAR["high"])
+    times = np.linspace(0, BUCKLING_T_END, 9)
+    fig, axes = plt.subplots(1, len(times), figsize=(13, 1.9))
+    for ax, t in zip(axes, times, strict=True):
+        x = run.x[np.argmin(np.abs(run.t - t))]
+        x = x - x.mean(axis=0)
+        ax.plot(x[:, 0], x[:, 1], "k-")
+        ax.set(xlim=(-0.6, 0.6), ylim=(-0.6, 0.6), aspect="equal", xticks=[], yticks=[],
+               title=f"t = {t:.1f}")
+    fig.tight_layout()
+    return fig
+
+
+@figure("fig2.7", title="Tension in a buckling filament vs the rigid rod (thesis fig. 2.7)")
+def fig2_7(fidelity):
+    plt = _plt()
+    mu_bar = BUCKLING_MU_BAR["high"]
+    run = _buckling_run(BUCKLING[fidelity], mu_bar)
+    theta = _rod_angle(run, ROD_ANGLES["17pi18"])
+    fig, ax = plt.subplots(figsize=(6.5, 3.6))
+    for t, color in zip((2.0, 3.0, 4.0, 5.0), ("C0", "C1", "C2", "C3"), strict=True):
+        i = int(np.argmin(np.abs(run.t - t)))
+        ax.plot(run.s, run.tension[i], color=color, label=f"t = {run.t[i]:.1f}")
+        ax.plot(run.s, rod_tension(run.s, theta[i], mu_bar, EPSILON), "--", color=color)
+    ax.set(xlabel="$s$", ylabel="$T(s)$")
+    ax.legend(title="dashed: rigid rod,\neq. 2.28", fontsize=8, loc="upper left",
+              bbox_to_anchor=(1.02, 1.0))
+    fig.tight_layout()
+    return fig
