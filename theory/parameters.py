@@ -29,6 +29,7 @@ Arc length is :math:`s \in [0, 1]` throughout this module.
 from __future__ import annotations
 
 import math
+import numbers
 from dataclasses import dataclass
 
 import numpy as np
@@ -47,6 +48,7 @@ __all__ = [
     "require_in_range",
     "require_positive",
     "require_choice",
+    "require_integer",
 ]
 
 #: Open interval of aspect ratios the toolkit accepts. Above 0.5 the filament is not
@@ -87,6 +89,19 @@ def require_in_range(name: str, value, low: float, high: float, *, low_open: boo
 def require_positive(name: str, value, *, allow_zero: bool = False, why: str = ""):
     """Validate ``value > 0`` (or ``>= 0``) elementwise; ``inf`` is rejected."""
     return require_in_range(name, value, 0.0, math.inf, low_open=not allow_zero, why=why)
+
+
+def require_integer(name: str, value, low: int, high: float = math.inf, *, why: str = "") -> int:
+    """Validate an integer-valued ``low <= value <= high`` (bools and non-finite values are
+    refused) and return it as ``int``."""
+    ok = (not isinstance(value, bool) and isinstance(value, numbers.Real)
+          and math.isfinite(value) and int(value) == value and low <= value <= high)
+    if not ok:
+        extra = f": {why}" if why else ""
+        top = "inf" if high == math.inf else f"{high:g}"
+        raise ValueError(f"{name} = {value!r} is outside the valid range: integers "
+                         f"{low}..{top}{extra}")
+    return int(value)
 
 
 def require_choice(name: str, value, choices):

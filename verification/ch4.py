@@ -63,20 +63,21 @@ def base_state_claim(res):
 
 
 # -- terminal shapes -------------------------------------------------------------------------
-def shape_run(res, beta):
+def shape_run(res, beta, stiffness=STIFFNESS):
     """A filament released horizontally (theta = pi/2, its terminal orientation)."""
     return sedimentation(beta, np.pi / 2, res["N"], res["dt"], SHAPE_T_END,
-                         interval=SHAPE_T_END / 5)
+                         interval=SHAPE_T_END / 5, stiffness=stiffness)
 
 
-def terminal_deflection(res, beta):
-    """(s, n.d(s) at the end of the run, change over the last fifth of the run)."""
-    run = shape_run(res, beta)
+def terminal_deflection(res, beta, stiffness=STIFFNESS):
+    """(run, n.d(s) at the end of the run, relative change over its last fifth)."""
+    run = shape_run(res, beta, stiffness)
     d_end, d_before = normal_deflection(run.x[-1]), normal_deflection(run.x[-2])
     return run, d_end, float(np.max(np.abs(d_end - d_before)) / np.max(np.abs(d_end)))
 
 
-@claim("ch4.sediment.shape", reference="thesis eq. 4.37, figs. 4.2c, 4.3", resolutions=SHAPE)
+@claim("ch4.sediment.shape", reference="thesis eq. 4.29, 4.37, figs. 4.2c, 4.3",
+       resolutions=SHAPE)
 def shape_claim(res):
     """Terminal shapes normalized by beta collapse on h(s) of eq. 4.37 for weak flexibility;
     below beta ~ 0.01 they turn into horseshoes with deflections approaching 1/2."""
@@ -92,13 +93,20 @@ def shape_claim(res):
             "excess (it is not inextensible: ~1% overestimate, thesis fig. 4.3b)",
             error_indicator={**run.indicator(), "steady_state_change": drift},
             resolution=run.resolution))
-    worst = (0.0, None)
-    for beta in LINEAR_BETAS:
-        run, d, _ = terminal_deflection(res, beta)
-        err = abs(d.max() - h0 / beta) / (h0 / beta)
-        if err >= worst[0]:
-            worst = (err, beta, d.max(), run)
-    err, beta, measured, run = worst
+    run, d, drift = terminal_deflection(res, 8.0, "uniform-material")
+    h = sed.shape(run.s, "uniform-material")
+    p, m = _worst(h, 8.0 * d)
+    parts.append(Part(
+        suffix="collapse.uniform-material.beta8", quantity="beta n.d(s) at beta = 8 with "
+        "B = r^4 vs eq. 4.29, worst point (scale: h(0))", predicted=p, measured=m,
+        scale=float(sed.shape(0.0, "uniform-material")), tolerance=1e-2,
+        reason="O(h^2) error (0.27% at N = 65, falling 4x per doubling); beyond the thesis, "
+        "which simulated B = 1 only", error_indicator={**run.indicator(),
+                                                        "steady_state_change": drift},
+        resolution=run.resolution))
+    deflections = [(beta, *terminal_deflection(res, beta)[:2]) for beta in LINEAR_BETAS]
+    beta, run, d = max(deflections, key=lambda row: abs(row[2].max() * row[0] / h0 - 1.0))
+    measured = d.max()
     parts.append(Part(
         suffix="max-deflection", quantity="max deflection vs h(0)/beta over beta in "
         f"{LINEAR_BETAS}, worst (at beta = {beta:g})", predicted=h0 / beta,
@@ -124,8 +132,9 @@ def shape_claim(res):
 
 
 # -- rotation and trajectories ------------------------------------------------------------------
-def rotation_run(res, theta0):
-    return sedimentation(ROTATION_BETA, theta0, res["N"], res["dt"], ROTATION_T_END)
+def rotation_run(res, theta0, stiffness=STIFFNESS):
+    return sedimentation(ROTATION_BETA, theta0, res["N"], res["dt"], ROTATION_T_END,
+                         stiffness=stiffness)
 
 
 def measured_kinematics(run):
@@ -144,7 +153,7 @@ def fitted_rotation_coefficient(run):
     return float(slope * ROTATION_BETA)
 
 
-@claim("ch4.sediment.rotation", reference="thesis eq. 4.37-4.41, fig. 4.5",
+@claim("ch4.sediment.rotation", reference="thesis eq. 4.32-4.41, fig. 4.5",
        resolutions=ROTATION, trade=[{"N": n, "dt": 5e-2} for n in (17, 33, 65, 129)])
 def rotation_claim(res):
     """At beta = 2 a filament released at pi/4, pi/16, pi/64 turns horizontal as eq. 4.39,
@@ -175,6 +184,13 @@ def rotation_claim(res):
         parts.append(Part(suffix=f"A.{suffix}", quantity="rotation coefficient A fitted to "
                           "ln tan theta(t)", predicted=A, measured=fitted_rotation_coefficient(run),
                           **common))
+    run = rotation_run(res, ROTATION_ANGLES["pi4"], "uniform-material")
+    parts.append(Part(
+        suffix="A.uniform-material.pi4", quantity="A fitted with B = r^4 vs 3(c - 7/2)/80",
+        predicted=float(sed.rotation_coefficient(EPSILON, "uniform-material")),
+        measured=fitted_rotation_coefficient(run), tolerance=2e-2,
+        reason=MODEL_TOLERANCE + "; beyond the thesis, which simulated B = 1 only",
+        error_indicator=run.indicator(), resolution=run.resolution))
     return parts
 
 

@@ -3,8 +3,8 @@
 >>> from solvers.filament import Scene, Resolution, simulate, MidpointTangent
 >>> scene = Scene(flow="shear", mu_bar=10.0, time_unit="flow")
 >>> result = simulate(scene, Resolution(N=17, dt=1e-2), t_end=0.1)
->>> result.steps
-10
+>>> result.steps          # 10 steps of dt plus the 10-step start-up ramp (see solver.py)
+20
 
 Layout: :mod:`.scene` (what is simulated), :mod:`.flows`, :mod:`.grid` (finite
 differences), :mod:`.hydrodynamics` (slender-body operators), :mod:`.model` (the discrete

@@ -31,7 +31,7 @@ from functools import cache, cached_property
 import numpy as np
 import scipy.sparse as sp
 
-from theory.parameters import require_in_range
+from theory.parameters import require_integer
 
 __all__ = ["Grid", "stencil_weights", "MIN_POINTS"]
 
@@ -109,11 +109,8 @@ class Grid:
     """
 
     def __init__(self, N: int):
-        if isinstance(N, bool) or int(N) != N:
-            raise ValueError(f"N = {N!r} must be an integer (valid range: N >= {MIN_POINTS})")
-        require_in_range("N", N, MIN_POINTS, np.inf, low_open=False,
-                         why="the skewed end stencils need at least eight points")
-        self.N = int(N)
+        self.N = require_integer("N", N, MIN_POINTS,
+                                 why="the skewed end stencils need at least eight points")
         self.h = 1.0 / (self.N - 1)
         self.s = np.linspace(0.0, 1.0, self.N)
         w = np.full(self.N, self.h)

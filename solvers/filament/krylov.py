@@ -32,12 +32,16 @@ def gmres(apply: Callable[[np.ndarray], np.ndarray],
           restart: int = 40, max_restarts: int = 10) -> np.ndarray:
     """Return ``x`` with ``||M^-1 (rhs - apply(x))|| <= rtol * ||M^-1 rhs||``; raise
     :class:`SolverError` naming ``what`` if that is not reached."""
-    x = np.array(guess, dtype=float)
     scale = np.linalg.norm(precondition(rhs))
+    if scale == 0.0:
+        return np.zeros_like(rhs, dtype=float)       # the solution of A x = 0
+    x = np.array(guess, dtype=float)
     target, floor_bound = rtol * scale, np.sqrt(rtol) * scale
     residual = precondition(rhs - apply(x))
     beta, previous = np.linalg.norm(residual), np.inf
     for _ in range(max_restarts):
+        if not np.isfinite(beta):
+            raise SolverError(f"non-finite residual in the {what} (GMRES)", diagnostic=what)
         if beta <= target or (beta > 0.5 * previous and beta <= floor_bound):
             return x
         previous = beta

@@ -29,8 +29,7 @@ scenes by GMRES preconditioned with that tridiagonal system, :math:`O(N^2)` per 
 
 For the uniform (cylindrical) thickness, :math:`c(s) = \ln(4s(1-s)/\epsilon^2)` diverges
 at the ends, where slender-body theory does not hold [thesis section 4.2.2, Johnson
-1980]; the model evaluates it no closer than one radius (:math:`s = \epsilon`) to an end,
-which keeps :math:`\Lambda` positive at every resolution.
+1980]; :func:`local_coefficient` regularizes it smoothly over one radius of the ends.
 """
 
 from __future__ import annotations
@@ -48,7 +47,7 @@ from .hydrodynamics import NonlocalOperator, apply_local, local_blocks
 from .krylov import gmres
 from .scene import Scene
 
-__all__ = ["FilamentModel"]
+__all__ = ["FilamentModel", "local_coefficient"]
 
 _Y = np.array([0.0, 1.0, 0.0])
 _BAND = 8  # half-bandwidth of the interleaved (node-major) 3N x 3N bending system
@@ -56,6 +55,27 @@ _BAND = 8  # half-bandwidth of the interleaved (node-major) 3N x 3N bending syst
 
 def _dot(u: np.ndarray, v: np.ndarray) -> np.ndarray:
     return np.einsum("ij,ij->i", u, v)
+
+
+def local_coefficient(thickness: str, s: np.ndarray, epsilon: float):
+    r"""The local slender-body coefficient :math:`c(s)` and :math:`c_s` at the nodes.
+
+    Spheroid: constant :math:`\ln(1/\epsilon^2)`. Uniform cylinder: :math:`c(s) =
+    \ln(4 q/\epsilon^2)`, :math:`q = s(1-s)`, diverges at the ends, where slender-body
+    theory fails within about one radius; we replace :math:`q` by
+    :math:`\rho = \sqrt{q^2 + q_0^2}`, :math:`q_0 = \epsilon(1-\epsilon)`, which equals the
+    value one radius from an end at the end itself, changes :math:`c` by
+    :math:`O(\epsilon^2/q^2)` in the interior, keeps :math:`c + 1 > 0` and
+    :math:`2c - 2 > 0` (a positive mobility) at every resolution, and is smooth, so the
+    discretization keeps its second order once :math:`h < \epsilon`.
+    """
+    profile = thickness_profile(thickness)
+    if thickness != "uniform":
+        return profile.c(s, epsilon), profile.c_s(s, epsilon)
+    q, q0 = s * (1.0 - s), epsilon * (1.0 - epsilon)
+    rho2 = q**2 + q0**2
+    c = -2.0 * np.log(epsilon) + np.log(4.0 * np.sqrt(rho2))
+    return c, q * (1.0 - 2.0 * s) / rho2
 
 
 def _band_index(D4):
@@ -85,9 +105,7 @@ class FilamentModel:
         self.a, self.m, self.b = scene.coefficients
         s, eps = grid.s, scene.epsilon
         thickness = thickness_profile(scene.thickness)
-        s_hydro = np.clip(s, eps, 1.0 - eps) if scene.thickness == "uniform" else s
-        self.c = thickness.c(s_hydro, eps)
-        self.c_s = np.where(s_hydro == s, thickness.c_s(s_hydro, eps), 0.0)
+        self.c, self.c_s = local_coefficient(scene.thickness, s, eps)
         stiffness = stiffness_profile(scene.stiffness, scene.thickness)
         self.B, self.B_s, self.B_ss = (stiffness.B(s), stiffness.B_s(s), stiffness.B_ss(s))
         self.elastic = grid.elastic_matrix(self.B)

@@ -48,13 +48,17 @@ class Observer:
         self._next = -np.inf
 
     def __call__(self, state: State, final: bool = False) -> None:
-        # Record on schedule, and always the final state.
-        due = self.interval is None or state.t >= self._next - 1e-12 * max(1.0, abs(state.t))
+        # Record at the first state at or after each multiple of the interval (counted from
+        # the first record, so that records do not drift), and always the final state.
+        slack = 1e-9 * (self.interval or 0.0)
+        due = self.interval is None or state.t >= self._next - slack
         if due or (final and (not self.times or self.times[-1] < state.t)):
+            if self.interval is not None:
+                origin = self.times[0] if self.times else state.t
+                periods = np.floor((state.t - origin + slack) / self.interval) + 1
+                self._next = origin + periods * self.interval
             self.times.append(state.t)
             self.record(state)
-            if self.interval is not None:
-                self._next = state.t + self.interval
 
     def record(self, state: State) -> None:
         raise NotImplementedError

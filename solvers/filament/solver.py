@@ -45,7 +45,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from theory.parameters import require_in_range, require_positive
+from theory.parameters import require_in_range, require_integer, require_positive
 
 from .errors import SolverError
 from .grid import Grid
@@ -115,16 +115,13 @@ def simulate(scene: Scene, resolution: Resolution, t_end: float,
     failed linear solve, or a length error above ``max_length_error``.
     """
     require_positive("t_end", t_end)
-    if isinstance(startup_doublings, bool) or int(startup_doublings) != startup_doublings \
-            or not 0 <= startup_doublings <= 40:
-        raise ValueError(f"startup_doublings = {startup_doublings!r} is outside the valid "
-                         "range: integers 0..40")
+    startup_doublings = require_integer("startup_doublings", startup_doublings, 0, 40)
     start = time.perf_counter()
     grid = Grid(resolution.N)
     model = FilamentModel(scene, grid, resolution.penalty, gmres_rtol)
     dt = resolution.dt
     steps = max(1, math.ceil(t_end / dt - 1e-9))
-    sizes = step_sizes(dt, steps, int(startup_doublings))
+    sizes = step_sizes(dt, steps, startup_doublings)
     # Exact times: powers of two during the ramp, then multiples of dt.
     ramp = len(sizes) - steps + 1
     times = [0.0] + [sum(sizes[:i + 1]) for i in range(ramp - 1)] + \

@@ -7,6 +7,7 @@ import mpmath as mp
 import numpy as np
 import pytest
 import scipy.linalg as sla
+import sympy
 
 from solvers.filament.grid import MIN_POINTS, Grid, stencil_weights
 
@@ -211,6 +212,29 @@ def test_elastic_matrix_first_bending_eigenvalue_converges_at_second_order():
     assert errors[-1] < 1e-3  # the constant: |error| ~ 0.03 (16/(N-1))^2
 
 
+def test_elastic_matrix_material_B_eigenvalues_converge_to_legendre_values():
+    # B = 16 s^2 (1-s)^2 = (1 - t^2)^2 with t = 2s - 1: d^2/dt^2 [(1-t^2)^2 P_n''] =
+    # (n-1) n (n+1) (n+2) P_n for the Legendre polynomials (check: sympy, n = 2..5), so
+    # (B x_ss)_ss = lambda x has lambda_n = 16 (n-1) n (n+1) (n+2) = 384, 1920, 5760 for
+    # n = 2, 3, 4, with no boundary condition needed (B vanishes at the ends). The discrete
+    # eigenvalues (scipy.linalg.eigh of W A, W) converge at second order, slope within 0.1.
+    t = sympy.symbols("t")
+    for n in range(2, 6):
+        P = sympy.legendre(n, t)
+        assert sympy.simplify(sympy.diff((1 - t**2) ** 2 * sympy.diff(P, t, 2), t, 2)
+                              - (n - 1) * n * (n + 1) * (n + 2) * P) == 0
+    errors = {n: [] for n in (2, 3, 4)}
+    for N in NS:
+        g = Grid(N)
+        W = np.diag(g.weights)
+        lam = sla.eigh(W @ g.elastic_matrix(_B_material(g.s)).toarray(), W, eigvals_only=True)
+        for n in errors:
+            exact = 16 * (n - 1) * n * (n + 1) * (n + 2)
+            errors[n].append(abs(lam[n] - exact) / exact)
+    for n, err in errors.items():
+        assert abs(slope(NS, err) - 2.0) < 0.1, (n, err)
+
+
 # -- midpoint interpolation --------------------------------------------------------------
 def _curve(s):
     return np.stack([np.cos(2 * s), np.sin(3 * s), s**3], axis=-1)
@@ -265,17 +289,11 @@ def test_grid_accepts_min_points_and_integral_float():
     assert g.h == pytest.approx(1.0 / 16.0, rel=1e-15)
 
 
-@pytest.mark.xfail(strict=True, reason="BUG grid.Grid: int(N) on inf raises OverflowError "
-                   "('cannot convert float infinity to integer') instead of a ValueError "
-                   "naming N")
 def test_grid_rejects_infinite_N_with_value_error():
     with pytest.raises(ValueError, match=r"\bN\b"):
         Grid(float("inf"))
 
 
-@pytest.mark.xfail(strict=True, reason="BUG grid.Grid: int(N) on NaN raises Python's "
-                   "ValueError 'cannot convert float NaN to integer', whose message does "
-                   "not name the parameter N or its valid range")
 def test_grid_rejects_nan_N_naming_N():
     with pytest.raises(ValueError, match=r"\bN\b"):
         Grid(float("nan"))

@@ -184,12 +184,12 @@ def test_local_operator_eigenvalues():
     np.testing.assert_allclose(ev, [c[0] + 1, c[0] + 1, 2 * (c[0] - 1)], rtol=1e-14)
 
 
-@pytest.mark.xfail(strict=True, reason="BUG hydrodynamics.py: the docstring of "
-                   "NonlocalOperator.apply is a non-raw string containing '\\m' "
-                   "(':math:`\\mathcal K...`'): an invalid escape sequence, a "
-                   "DeprecationWarning on import in Python 3.11 and a SyntaxWarning from 3.12")
-def test_hydrodynamics_source_has_no_invalid_escape_sequences():
-    source = Path(hydrodynamics.__file__).read_text()
+@pytest.mark.parametrize("path", sorted(Path(hydrodynamics.__file__).parent.glob("*.py")),
+                         ids=lambda p: p.name)
+def test_solver_sources_have_no_invalid_escape_sequences(path):
+    # Regression: hydrodynamics.py once had a non-raw docstring with '\m' (':math:`\mathcal
+    # K...`'), a DeprecationWarning in Python 3.11 and a SyntaxWarning from 3.12. Compiling
+    # with warnings as errors catches any such escape (raised as SyntaxError).
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        compile(source, hydrodynamics.__file__, "exec")
+        compile(path.read_text(), str(path), "exec")

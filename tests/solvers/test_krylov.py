@@ -79,12 +79,6 @@ def test_gmres_zero_rhs_returns_zeros(rng):
     np.testing.assert_array_equal(x, np.zeros(20))
 
 
-@pytest.mark.xfail(strict=True, raises=SolverError, reason="BUG krylov.gmres: with rhs = 0 "
-                   "the target rtol*||M^-1 rhs|| is exactly 0, so from a nonzero guess no "
-                   "iterate is ever accepted; after max_restarts it raises SolverError "
-                   "'did not converge' reporting a relative residual ~1e+154 (an absolute "
-                   "residual ~1e-153 divided by the tiny-float guard) instead of returning "
-                   "x ~ 0 (scipy's gmres returns zeros when ||b|| = 0)")
 def test_gmres_zero_rhs_from_nonzero_guess_returns_zeros(rng):
     A = well_conditioned(rng, 20)
     x = gmres(lambda v: A @ v, lambda r: r, np.zeros(20), np.ones(20), 1e-10, "test")

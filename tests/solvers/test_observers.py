@@ -233,18 +233,23 @@ def test_observer_rejects_bad_interval(interval):
         Recorder(interval)
 
 
-def test_observers_in_a_run_record_on_schedule():
-    # Inside simulate(): a relaxing filament (no flow) observed every 0.002 with dt =
-    # 1e-3 records t = 0, 0.002, ..., 0.01 (steps = ceil(0.0105 / 1e-3) = 11 -> t = 0.011
-    # is the final state). Trajectory shapes follow the records.
+@pytest.mark.parametrize("doublings", [0, 10])
+def test_observers_in_a_run_record_on_schedule(doublings):
+    # Inside simulate(): a relaxing filament (no flow) observed every 0.002 with dt = 1e-3
+    # records t = 0, 0.002, ..., 0.010 and the final state t = 0.011 (ceil(0.0105 / dt) =
+    # 11 steps of dt). The start-up ramp (K = doublings steps of dt/2^K ... dt/2 replacing
+    # the first step) adds K states, seen by an every-step observer, not the schedule.
     scene = Scene(initial=StraightFilament(perturbation=CosinePerturbation(1e-3)))
     traj = Trajectory(interval=0.002)
     every = MidpointTangent()
-    result = simulate(scene, Resolution(N=9, dt=1e-3), 0.0105, observers=[traj, every])
-    assert result.steps == 11
+    result = simulate(scene, Resolution(N=9, dt=1e-3), 0.0105, observers=[traj, every],
+                      startup_doublings=doublings)
+    assert result.steps == 11 + doublings
+    assert result.t == pytest.approx(0.011, rel=1e-12)
     np.testing.assert_allclose(traj.t, [0.0, 0.002, 0.004, 0.006, 0.008, 0.010, 0.011],
                                rtol=1e-12)
     assert traj.x.shape == (7, 9, 3) and traj.tension.shape == (7, 9)
-    assert len(every.t) == 12
+    assert len(every.t) == 12 + doublings
+    assert np.all(np.diff(every.t) > 0)
     np.testing.assert_array_equal(traj.x[-1], result.x)
     assert result.observers == [traj, every]

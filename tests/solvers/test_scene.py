@@ -7,7 +7,13 @@ import pytest
 from scipy.integrate import quad
 
 from solvers.filament.flows import PlanarExtension, Shear, TaylorGreen
-from solvers.filament.scene import CosinePerturbation, Gravity, Scene, StraightFilament
+from solvers.filament.scene import (
+    CosinePerturbation,
+    CurveShape,
+    Gravity,
+    Scene,
+    StraightFilament,
+)
 
 
 # -- validation: every bad input names its parameter ---------------------------------------
@@ -149,3 +155,26 @@ def test_straight_filament_validation(kwargs, name):
 def test_cosine_perturbation_validation(kwargs, name):
     with pytest.raises(ValueError, match=rf"\b{name}\b"):
         CosinePerturbation(**kwargs)
+
+
+# -- CurveShape -------------------------------------------------------------------------
+def test_curve_shape_from_nodes_interpolates_exactly_on_cubics():
+    # CubicSpline with not-a-knot ends reproduces cubic polynomials exactly [de Boor]: the
+    # nodes and any point in between are recovered to rounding (1e-14).
+    def cubic(s):
+        return np.stack([s, 0.3 * s**2 - s**3, 1.0 - 0.5 * s], axis=-1)
+
+    nodes = np.linspace(0.0, 1.0, 9)
+    shape = CurveShape.from_nodes(cubic(nodes))
+    np.testing.assert_allclose(shape.positions(nodes), cubic(nodes), rtol=0, atol=1e-14)
+    s = np.linspace(0.0, 1.0, 50)
+    np.testing.assert_allclose(shape.positions(s), cubic(s), rtol=0, atol=1e-14)
+    assert Scene(initial=shape).initial is shape
+
+
+@pytest.mark.parametrize("function", [lambda s: np.zeros((len(s), 2)),
+                                      lambda s: np.full((len(s), 3), np.nan),
+                                      lambda s: np.zeros((3, len(s)))])
+def test_curve_shape_rejects_bad_positions(function):
+    with pytest.raises(ValueError, match="initial shape"):
+        CurveShape(function).positions(np.linspace(0.0, 1.0, 5))

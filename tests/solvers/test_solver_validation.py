@@ -9,6 +9,8 @@ import scipy.linalg as sla
 
 from solvers.filament import (
     CallableFlow,
+    CentreOfMass,
+    Gravity,
     MidpointTangent,
     Resolution,
     Scene,
@@ -72,6 +74,12 @@ def test_simulate_rejects_bad_t_end(t_end):
 
 @pytest.mark.parametrize("doublings", [-1, 41, 1.5, True])
 def test_simulate_rejects_bad_startup_doublings(doublings):
+    with pytest.raises(ValueError, match="startup_doublings"):
+        simulate(Scene(), Resolution(N=9, dt=1e-3), 1e-3, startup_doublings=doublings)
+
+
+@pytest.mark.parametrize("doublings", [math.inf, math.nan])
+def test_simulate_rejects_non_finite_startup_doublings(doublings):
     with pytest.raises(ValueError, match="startup_doublings"):
         simulate(Scene(), Resolution(N=9, dt=1e-3), 1e-3, startup_doublings=doublings)
 
@@ -283,3 +291,30 @@ def test_small_bending_mode_decays_by_the_scheme_amplification(stiffness, hydrod
     np.testing.assert_allclose(y @ v / (v @ v), expected, rtol=0, atol=tol)
     # ... and the shape stays the eigenvector (no other mode is excited).
     np.testing.assert_allclose(y, np.outer(expected, v), rtol=0, atol=50 * tol)
+
+
+# -- a stiff straight rod sedimenting: the rigid-rod mobility -------------------------------
+def test_stiff_rod_sediments_with_rigid_rod_velocity():
+    # A straight rod under gravity, local SBT, stiff (beta = 1e3): it translates rigidly.
+    # Normal velocity (c+1) F_g, tangential 2(c-1) x (the tangential force after the
+    # tension redistributes it), integrated over the weight (int F_g = -1):
+    # U = -[(c+1) n n + 2(c-1) t t] . y_hat [thesis eq. 1.11 for a rigid rod]. The centre-
+    # of-mass velocity over t = 0.01 converges to U at second order in h (slope within 0.1
+    # of 2 over N = 17..129), and the rod does not turn (|d angle| < 1e-5).
+    angle = 0.6
+    c = Scene().slenderness.c
+    t = np.array([math.cos(angle), math.sin(angle), 0.0])
+    n = np.array([-math.sin(angle), math.cos(angle), 0.0])
+    y = np.array([0.0, 1.0, 0.0])
+    U = -(c + 1) * (n @ y) * n - 2 * (c - 1) * (t @ y) * t
+    ns = np.array([17, 33, 65, 129])
+    errors = []
+    for N in ns:
+        com, mid = CentreOfMass(), MidpointTangent()
+        scene = Scene(gravity=Gravity(1e3), initial=StraightFilament(angle=angle))
+        simulate(scene, Resolution(N=N, dt=1e-4), 0.01, observers=[com, mid])
+        velocity = (com.position[-1] - com.position[0]) / (com.t[-1] - com.t[0])
+        errors.append(np.linalg.norm(velocity - U) / np.linalg.norm(U))
+        assert abs(mid.angle[-1] - angle) < 1e-5
+    order = np.polyfit(np.log(1.0 / (ns - 1)), np.log(errors), 1)[0]
+    assert abs(order - 2.0) < 0.1, errors
