@@ -133,8 +133,10 @@ def extension_tension_claim(res):
         parts.append(Part(
             suffix=f"mu{mu_bar:g}", quantity=f"T(s) at mu_bar = {mu_bar:g}, worst point "
             "(scale: max T)", predicted=p, measured=m, scale=float(predicted.max()),
-            tolerance=1e-8, reason="quadratic tension: exact in the discrete tension "
-            "equation up to rounding", error_indicator=run.indicator(),
+            tolerance=1e-6, reason="quadratic tension: exact in the discrete tension "
+            "equation; rounding in the fourth differences (~eps/h^4) leaves length errors "
+            "~1e-8 at N = 256 that the penalty turns into ~1e-7 of T",
+            error_indicator=run.indicator(),
             resolution=run.resolution))
     return parts
 

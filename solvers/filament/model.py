@@ -24,8 +24,11 @@ Tension [thesis eq. 2.12, 2.13, 4.9], from :math:`x_s \cdot x_{ts} = \zeta(1 - |
       + (c-3) F_g\, x_{ss}\cdot\hat y + 2(c-1) F_g'\, x_s\cdot\hat y + 2 c_s F_g\, x_s\cdot\hat y
       - x_s\cdot\partial_s \mathcal K[E],
 
-with :math:`T = 0` at both ends. Local scenes solve it as a tridiagonal system; non-local
-scenes by GMRES preconditioned with that tridiagonal system, :math:`O(N^2)` per iteration.
+with :math:`T = 0` at both ends. In the last term the tangential part of the bending
+force is taken from the inextensibility identities, as in the local terms
+(:meth:`FilamentModel._reduced_elastic_force`). Local scenes solve the equation as a
+tridiagonal system; non-local scenes by GMRES preconditioned with the exact operator of a
+straight filament (factored once per run), :math:`O(N^2)` per iteration.
 
 For the uniform (cylindrical) thickness, :math:`c(s) = \ln(4s(1-s)/\epsilon^2)` diverges
 at the ends, where slender-body theory does not hold [thesis section 4.2.2, Johnson
@@ -128,10 +131,6 @@ class FilamentModel:
             return None
         return NonlocalOperator(self.grid.s, self.grid.weights, x, tangent, self.delta)
 
-    def elastic_force(self, x: np.ndarray) -> np.ndarray:
-        """:math:`b (B x_{ss})_{ss}` at the nodes."""
-        return self.b * (self.elastic @ x)
-
     # -- tension -----------------------------------------------------------------------
     def tension(self, x: np.ndarray, t: float, derivs, K: NonlocalOperator | None,
                 guess: np.ndarray | None = None):
@@ -171,7 +170,7 @@ class FilamentModel:
         [thesis eq. 2.11], as the local terms of the tension equation use them. The
         discrete tangential part also carries :math:`b\,\partial_s^4` of the length error,
         which through the explicit tension would be an unstable stiff term."""
-        E = self.elastic @ x
+        E = self.elastic @ (x - x[self.grid.N // 2])      # relative: see explicit()
         along = _dot(d1, E) / _dot(d1, d1)
         reduced = -3.0 * self.B * d2d3 - 2.0 * self.B_s * d2d2
         return self.b * (E + (reduced - along)[:, None] * d1)
