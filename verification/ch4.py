@@ -76,34 +76,33 @@ def terminal_deflection(res, beta, stiffness=STIFFNESS):
     return run, d_end, float(np.max(np.abs(d_end - d_before)) / np.max(np.abs(d_end)))
 
 
+def _collapse(res, beta, stiffness, tolerance, reason):
+    """beta n.d(s) of the terminal shape against h(s), worst point, scale h(0)."""
+    run, d, drift = terminal_deflection(res, beta, stiffness)
+    p, m = _worst(sed.shape(run.s, stiffness), beta * d)
+    label = "" if stiffness == STIFFNESS else f"{stiffness}."
+    equation = "4.37" if stiffness == "constant" else "4.29"
+    return Part(
+        suffix=f"collapse.{label}beta{beta:g}", quantity=f"beta n.d(s) at beta = {beta:g} "
+        f"vs eq. {equation} ({stiffness} B), worst point (scale: h(0))", predicted=p,
+        measured=m, scale=float(sed.shape(0.0, stiffness)), tolerance=tolerance,
+        reason=reason, error_indicator={**run.indicator(), "steady_state_change": drift},
+        resolution=run.resolution)
+
+
 @claim("ch4.sediment.shape", reference="thesis eq. 4.29, 4.37, figs. 4.2c, 4.3",
        resolutions=SHAPE)
 def shape_claim(res):
     """Terminal shapes normalized by beta collapse on h(s) of eq. 4.37 for weak flexibility;
     below beta ~ 0.01 they turn into horseshoes with deflections approaching 1/2."""
-    parts, h0 = [], float(sed.shape(0.0, STIFFNESS))
-    for beta in (8.0, 0.02):
-        run, d, drift = terminal_deflection(res, beta)
-        h = sed.shape(run.s, STIFFNESS)
-        p, m = _worst(h, beta * d)
-        parts.append(Part(
-            suffix=f"collapse.beta{beta:g}", quantity=f"beta n.d(s) at beta = {beta:g}, worst "
-            "point (scale: h(0))", predicted=p, measured=m, scale=h0, tolerance=2e-2,
-            reason="O(h^2) error (0.25% at N = 65) and, at beta = 0.02, the theory's length "
-            "excess (it is not inextensible: ~1% overestimate, thesis fig. 4.3b)",
-            error_indicator={**run.indicator(), "steady_state_change": drift},
-            resolution=run.resolution))
-    run, d, drift = terminal_deflection(res, 8.0, "uniform-material")
-    h = sed.shape(run.s, "uniform-material")
-    p, m = _worst(h, 8.0 * d)
-    parts.append(Part(
-        suffix="collapse.uniform-material.beta8", quantity="beta n.d(s) at beta = 8 with "
-        "B = r^4 vs eq. 4.29, worst point (scale: h(0))", predicted=p, measured=m,
-        scale=float(sed.shape(0.0, "uniform-material")), tolerance=1e-2,
-        reason="O(h^2) error (0.27% at N = 65, falling 4x per doubling); beyond the thesis, "
-        "which simulated B = 1 only", error_indicator={**run.indicator(),
-                                                        "steady_state_change": drift},
-        resolution=run.resolution))
+    h0 = float(sed.shape(0.0, STIFFNESS))
+    parts = [
+        _collapse(res, 8.0, STIFFNESS, 2e-2, "O(h^2) error (0.25% at N = 65)"),
+        _collapse(res, 0.02, STIFFNESS, 2e-2, "O(h^2) and the theory's length excess at "
+                  "this deflection (it is not inextensible: ~1% overestimate, fig. 4.3b)"),
+        _collapse(res, 8.0, "uniform-material", 1e-2, "O(h^2) error (0.27% at N = 65, "
+                  "falling 4x per doubling); beyond the thesis, which simulated B = 1 only"),
+    ]
     deflections = [(beta, *terminal_deflection(res, beta)[:2]) for beta in LINEAR_BETAS]
     beta, run, d = max(deflections, key=lambda row: abs(row[2].max() * row[0] / h0 - 1.0))
     measured = d.max()

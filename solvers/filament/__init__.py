@@ -9,6 +9,12 @@
 Layout: :mod:`.scene` (what is simulated), :mod:`.flows`, :mod:`.grid` (finite
 differences), :mod:`.hydrodynamics` (slender-body operators), :mod:`.model` (the discrete
 equations), :mod:`.solver` (BDF2 time stepping), :mod:`.observers` (trackers).
+
+Extension points. Brownian forcing [thesis eq. 2.19-2.22] is one more explicit force
+density: a scene field (the persistence length), a term in ``FilamentModel.explicit``
+(through the mobility, and its source terms in the tension equation) and an ``rng``
+argument of :func:`simulate`; an ensemble is :func:`simulate` mapped over seeds, since a
+run is a pure function of (scene, resolution, seed).
 """
 
 from .errors import SolverError
