@@ -11,6 +11,8 @@ import numpy as np
 from theory.extension import stretched_tension
 from theory.shear import rod_angle, rod_tension
 
+from .compare import worst_point
+from .figures import pyplot
 from .registry import Part, claim, figure
 from .runs import extension_steady, shear_rotation
 
@@ -38,11 +40,6 @@ def _rod_angle(run, theta0):
     return angle + np.pi * np.round((theta0 - angle[0]) / np.pi)
 
 
-def _worst(predicted, measured):
-    i = int(np.argmax(np.abs(np.asarray(measured) - np.asarray(predicted))))
-    return float(np.ravel(predicted)[i]), float(np.ravel(measured)[i])
-
-
 @claim("ch2.shear.rod-angle", reference="thesis eq. 2.30, fig. 2.5", resolutions=ROD,
        trade=[{"N": 17, "dt": dt} for dt in (8e-2, 4e-2, 2e-2, 1e-2, 5e-3)])
 def rod_angle_claim(res):
@@ -50,7 +47,7 @@ def rod_angle_claim(res):
     parts = []
     for suffix, theta0 in ROD_ANGLES.items():
         run = _rod_run(res, theta0)
-        predicted, measured = _worst(rod_angle(run.t, theta0), _rod_angle(run, theta0))
+        predicted, measured = worst_point(rod_angle(run.t, theta0), _rod_angle(run, theta0))
         parts.append(Part(
             suffix=suffix, quantity=f"theta(t), t in [0, {ROD_T_END:g}], worst point "
             "(scale: theta0)", predicted=predicted, measured=measured, scale=theta0,
@@ -69,7 +66,7 @@ def rod_tension_claim(res):
         run = _rod_run(res, theta0)
         theta = _rod_angle(run, theta0)
         predicted = rod_tension(run.s[None, :], theta[:, None], ROD_MU_BAR, EPSILON)
-        p, m = _worst(predicted, run.tension)
+        p, m = worst_point(predicted, run.tension)
         parts.append(Part(
             suffix=suffix, quantity="T(s, t) over the rotation, worst point (scale: max |T|)",
             predicted=p, measured=m, scale=float(np.max(np.abs(predicted))), tolerance=5e-3,
@@ -129,7 +126,7 @@ def extension_tension_claim(res):
     for mu_bar in (1e2, 1e4):
         run = extension_steady(mu_bar, res["N"], res["dt"], 10 * res["dt"])
         predicted = stretched_tension(run.s, mu_bar, EPSILON)
-        p, m = _worst(predicted, run.tension[-1])
+        p, m = worst_point(predicted, run.tension[-1])
         parts.append(Part(
             suffix=f"mu{mu_bar:g}", quantity=f"T(s) at mu_bar = {mu_bar:g}, worst point "
             "(scale: max T)", predicted=p, measured=m, scale=float(predicted.max()),
@@ -142,15 +139,9 @@ def extension_tension_claim(res):
 
 
 # -- figures -------------------------------------------------------------------------------
-def _plt():
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
 @figure("fig2.5", title="Angle of a straight filament in shear (thesis fig. 2.5)")
 def fig2_5(fidelity):
-    plt = _plt()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(5, 3.6))
     for (label, theta0), marker in zip(ROD_ANGLES.items(), "os", strict=True):
         run = _rod_run(ROD[fidelity], theta0)
@@ -168,7 +159,7 @@ def fig2_5(fidelity):
 
 @figure("fig2.6", title="Buckling of a flexible filament in shear, mu_bar = 4e5 (fig. 2.6)")
 def fig2_6(fidelity):
-    plt = _plt()
+    plt = pyplot()
     run = _buckling_run(BUCKLING[fidelity], BUCKLING_MU_BAR["high"])
     times = np.linspace(0, BUCKLING_T_END, 9)
     fig, axes = plt.subplots(1, len(times), figsize=(13, 1.9))
@@ -184,7 +175,7 @@ def fig2_6(fidelity):
 
 @figure("fig2.7", title="Tension in a buckling filament vs the rigid rod (thesis fig. 2.7)")
 def fig2_7(fidelity):
-    plt = _plt()
+    plt = pyplot()
     mu_bar = BUCKLING_MU_BAR["high"]
     run = _buckling_run(BUCKLING[fidelity], mu_bar)
     theta = _rod_angle(run, ROD_ANGLES["17pi18"])

@@ -12,6 +12,7 @@ import numpy as np
 
 from theory import sedimentation as sed
 
+from .compare import worst_point
 from .registry import Part, claim
 from .runs import normal_deflection, sedimentation
 
@@ -32,11 +33,6 @@ MODEL_TOLERANCE = ("spatial error O(h^2) (~0.5% at N = 65, see `trade`), the O(1
                    "regularized operator [eq. 2.18]")
 
 
-def _worst(predicted, measured):
-    i = int(np.argmax(np.abs(np.asarray(measured) - np.asarray(predicted))))
-    return float(np.ravel(predicted)[i]), float(np.ravel(measured)[i])
-
-
 # -- base state ----------------------------------------------------------------------------
 @claim("ch4.sediment.base-state", reference="thesis eq. 4.47-4.49", resolutions=BASE)
 def base_state_claim(res):
@@ -53,7 +49,7 @@ def base_state_claim(res):
             tolerance=2e-3, reason="the O(h^2) error of the centered T_s of the cubic T0 "
             "(2 h^2 ~ 5e-4 at N = 65); the non-local part vanishes on T_s - F_g = 1", **common))
         predicted = sed.base_state_tension(run.s)
-        p, m = _worst(predicted, run.tension[-1])
+        p, m = worst_point(predicted, run.tension[-1])
         parts.append(Part(
             suffix=f"tension.{hydrodynamics}", quantity="T(s), worst point (scale: max |T0|)",
             predicted=p, measured=m, scale=float(np.max(np.abs(predicted))), tolerance=2e-3,
@@ -79,7 +75,7 @@ def terminal_deflection(res, beta, stiffness=STIFFNESS):
 def _collapse(res, beta, stiffness, tolerance, reason):
     """beta n.d(s) of the terminal shape against h(s), worst point, scale h(0)."""
     run, d, drift = terminal_deflection(res, beta, stiffness)
-    p, m = _worst(sed.shape(run.s, stiffness), beta * d)
+    p, m = worst_point(sed.shape(run.s, stiffness), beta * d)
     label = "" if stiffness == STIFFNESS else f"{stiffness}."
     equation = "4.37" if stiffness == "constant" else "4.29"
     return Part(
@@ -177,7 +173,7 @@ def rotation_claim(res):
              c - 3),
         ]
         for name, quantity, p_curve, m_curve, scale in rows:
-            p, m = _worst(p_curve, m_curve)
+            p, m = worst_point(p_curve, m_curve)
             parts.append(Part(suffix=f"{name}.{suffix}", quantity=quantity, predicted=p,
                               measured=m, scale=float(scale), **common))
         parts.append(Part(suffix=f"A.{suffix}", quantity="rotation coefficient A fitted to "
@@ -206,10 +202,10 @@ def trajectory_claim(res):
         common = dict(tolerance=2e-2, reason=MODEL_TOLERANCE, error_indicator=run.indicator(),
                       resolution=run.resolution, note="simulations shared with "
                       "ch4.sediment.rotation (see simulation_wall_s)")
-        p, m = _worst(X_th, run.midpoint[:, 0])
+        p, m = worst_point(X_th, run.midpoint[:, 0])
         parts.append(Part(suffix=f"X.{suffix}", quantity="X(t), worst point (scale: X(inf))",
                           predicted=p, measured=m, scale=drift, **common))
-        p, m = _worst(Y_th, run.midpoint[:, 1])
+        p, m = worst_point(Y_th, run.midpoint[:, 1])
         parts.append(Part(suffix=f"Y.{suffix}", quantity="Y(t), worst point (scale: |Y| at the "
                           "end)", predicted=p, measured=m, scale=float(abs(Y_th[-1])), **common))
         remaining = drift - float(X_th[-1])

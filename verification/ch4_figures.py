@@ -23,6 +23,7 @@ from .ch4 import (
     rotation_run,
     terminal_deflection,
 )
+from .figures import pyplot
 from .registry import figure
 from .runs import sedimentation
 
@@ -30,15 +31,9 @@ FIG42_BETA, FIG42_THETA0, FIG42_T_END = 0.02, np.pi / 64, 2.0   # thesis fig. 4.
 LABELS = {"pi4": r"$\pi/4$", "pi16": r"$\pi/16$", "pi64": r"$\pi/64$"}
 
 
-def _plt():
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
 @figure("fig4.2", title="Trajectory, shapes and terminal horseshoes (thesis fig. 4.2)")
 def fig4_2(fidelity):
-    plt = _plt()
+    plt = pyplot()
     res = SHAPE[fidelity]
     run = sedimentation(FIG42_BETA, FIG42_THETA0, res["N"], res["dt"], FIG42_T_END,
                         interval=FIG42_T_END / 200)
@@ -68,7 +63,7 @@ def fig4_2(fidelity):
 
 @figure("fig4.3", title="Terminal shape and maximum deflection (thesis fig. 4.3)")
 def fig4_3(fidelity):
-    plt = _plt()
+    plt = pyplot()
     res = SHAPE[fidelity]
     fig, (a, b) = plt.subplots(1, 2, figsize=(10, 3.8))
     s = np.linspace(0, 1, 201)
@@ -94,7 +89,7 @@ def fig4_3(fidelity):
 
 @figure("fig4.5", title="Orientation and velocity at beta = 2 (thesis fig. 4.5)")
 def fig4_5(fidelity):
-    plt = _plt()
+    plt = pyplot()
     res = ROTATION[fidelity]
     fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
     args = (ROTATION_BETA, EPSILON, STIFFNESS)
@@ -118,7 +113,7 @@ def fig4_5(fidelity):
 
 @figure("fig4.6", title="Trajectories and cloud spreading (thesis fig. 4.6)")
 def fig4_6(fidelity):
-    plt = _plt()
+    plt = pyplot()
     res = ROTATION[fidelity]
     fig, (a, b, c) = plt.subplots(1, 3, figsize=(13, 4.2))
     args = (ROTATION_BETA, EPSILON, STIFFNESS)

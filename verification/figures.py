@@ -20,6 +20,14 @@ from .registry import Figure
 DPI = 120
 
 
+def pyplot():
+    """``matplotlib.pyplot``, imported on first use so that importing a claim module does
+    not import it (and the backend can still be chosen)."""
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
 def use_agg() -> None:
     """Select the Agg backend (no display needed); call before importing pyplot."""
     import matplotlib
