@@ -13,6 +13,8 @@ and :math:`\bar\mu = 8\pi\mu\dot\gamma L^4/\kappa` [thesis eq. 2.8].
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from theory.parameters import (
@@ -27,6 +29,11 @@ __all__ = [
     "stretched_tension_dimensional",
     "sigma_tilde",
     "sigma_tilde_dimensional",
+    "biharmonic_eigenvalue",
+    "biharmonic_mode",
+    "biharmonic_variance",
+    "fluctuation_variance",
+    "end_variance",
 ]
 
 
@@ -137,3 +144,183 @@ def sigma_tilde_dimensional(viscosity, strain_rate, length, bending_modulus, eps
     # L^4/kappa grouped: both are small in SI units for biopolymers (1e-20 / 1e-26).
     return (2.0 * viscosity * strain_rate / (np.pi**3 * (c - 1.0))
             * (length**4 / bending_modulus))[()]
+
+
+# -- thermal fluctuations of a stretched filament [thesis 2.6.1, appendix A] ---------------
+#
+# Units: x is the position along the filament in units of L, x in [-1/2, 1/2] (so the
+# rescaled coordinate of eq. 2.40 is xi = pi x); variances are in units of L^2.
+
+
+def _mode_index(n):
+    from theory.parameters import require_integer
+
+    return np.vectorize(lambda k: require_integer("n", k, 1), otypes=[int])(n)
+
+
+def biharmonic_eigenvalue(n):
+    r"""Eigenvalue :math:`\Lambda_n(0) = (k_n/\pi)^4` of the unstretched problem
+    [thesis eq. A.25, A.28], :math:`\cos k_n \cosh k_n = 1`, so
+    :math:`\Lambda_n \simeq (n + 1/2)^4`. Bending modes :math:`n \ge 1` only.
+    """
+    from theory.eigen import free_beam_wavenumbers
+
+    n = _mode_index(n)
+    k = free_beam_wavenumbers(int(n.max()))
+    return ((k[n - 1] / np.pi) ** 4)[()]
+
+
+def biharmonic_mode(n, x):
+    r"""Bending mode :math:`W^{(n)}` of the unstretched filament [thesis eq. A.25-A.28],
+    normalized as :math:`\int_{-1/2}^{1/2} W^2\,dx = 1` (eq. A.16 with :math:`L = 1`).
+
+    Centred on the midpoint, the free-free beam modes are
+
+    .. math::
+        W^{(n)}(x) = \frac{\cos k x}{\cos(k/2)} + \frac{\cosh k x}{\cosh(k/2)}
+        \quad (n \text{ odd: even modes}), \qquad
+        W^{(n)}(x) = \frac{\sin k x}{\sin(k/2)} + \frac{\sinh k x}{\sinh(k/2)}
+        \quad (n \text{ even: odd modes}),
+
+    with :math:`k = k_n` (:func:`theory.eigen.free_beam_wavenumbers`); the free-end
+    conditions :math:`W'' = W''' = 0` at :math:`x = \pm 1/2` become
+    :math:`\tan(k/2) = \mp\tanh(k/2)`, equivalent to eq. A.28, and these forms have unit mean
+    square with :math:`|W(\pm 1/2)| = 2`. This is eq. A.26-A.27 shifted to the centre; the
+    hyperbolic parts are written as :math:`e^{k(|x| - 1/2)}` ratios so that nothing
+    overflows for large :math:`n`. Sign: :math:`W(1/2) = 2`.
+    """
+    from theory.eigen import free_beam_wavenumbers
+
+    n = _mode_index(n)
+    x = require_in_range("x", x, -0.5, 0.5, low_open=False, high_open=False)
+    n, x = np.broadcast_arrays(n, x)
+    k = free_beam_wavenumbers(int(n.max()))[n - 1]
+    a = np.abs(x)
+    # cosh(kx)/cosh(k/2) and sinh(k|x|)/sinh(k/2) without overflow:
+    decay = np.exp(k * (a - 0.5))
+    ch = decay * (1.0 + np.exp(-2.0 * k * a)) / (1.0 + np.exp(-k))
+    sh = decay * (-np.expm1(-2.0 * k * a)) / (-np.expm1(-k))
+    even = n % 2 == 1
+    return np.where(even, np.cos(k * x) / np.cos(k / 2) + ch,
+                    np.sin(k * x) / np.sin(k / 2) + np.sign(x) * sh)[()]
+
+
+def biharmonic_variance(x):
+    r"""Closed form of :math:`V(x; 0)\,\ell_p/L^3` for the unstretched filament
+    [thesis eq. 2.43 at :math:`\tilde\Sigma = 0`, appendix A.3]:
+
+    .. math::
+        \frac{\ell_p}{L^3} V(x; 0) = \frac{1}{\pi^4}\sum_{n\ge1}
+        \frac{W^{(n)}(x)^2}{\Lambda_n(0)} = G(x, x)
+        = \frac{1}{320} - \frac{37 x^2}{560} + \frac{5 x^4}{12} - \frac{x^6}{5},
+
+    where :math:`G` is the generalized Green's function of :math:`\partial_x^4` with free
+    ends on the complement of the rigid modes :math:`\{1, x\}`:
+    :math:`\partial_x^4 G(x, y) = \delta(x - y) - 1 - 12 x y`,
+    :math:`\int G\,dx = \int x G\,dx = 0` (its eigen-expansion is the mode sum). Derived with
+    sympy (``tests/theory/test_extension.py``); the end value is :math:`1/105`.
+    ``x`` in units of L, in [-1/2, 1/2].
+    """
+    x = require_in_range("x", x, -0.5, 0.5, low_open=False, high_open=False)
+    x2 = x * x
+    return (1 / 320 + x2 * (-37 / 560 + x2 * (5 / 12 - x2 / 5)))[()]
+
+
+@dataclass(frozen=True)
+class FluctuationVariance:
+    """:math:`V(x; \\tilde\\Sigma)/L^2` with its error estimate and the resolution used."""
+
+    x: np.ndarray
+    variance: np.ndarray
+    error: np.ndarray
+    resolution: int
+    n_modes: int | None
+
+
+def _variance_kernel(x, sigma_tilde, n, n_modes):
+    r""":math:`\pi^{-3}\sum_n (\text{basis}(\xi)^T y_n)^2/\Lambda_n` over the discrete bending
+    modes (all of them, or the first ``n_modes``) of the Galerkin problem at ``n``."""
+    from scipy.linalg import cho_factor, cho_solve, eigh
+
+    from theory.eigen import get_discretization
+    from theory.eigen.stretching import stretching_problem
+
+    disc = get_discretization("galerkin").assemble(stretching_problem(sigma_tilde), n)
+    # The first two Legendre-Galerkin basis functions span the rigid modes {1, xi}, exact
+    # eigenvectors of the discrete problem; Q spans their B-orthogonal complement.
+    Q = np.vstack([-np.linalg.solve(disc.B[:2, :2], disc.B[:2, 2:]), np.eye(n - 2)])
+    K, M = Q.T @ disc.A @ Q, Q.T @ disc.B @ Q
+    b = disc.evaluate(Q, np.pi * np.ravel(x), 0)
+    if n_modes is None:
+        total = np.einsum("ij,ji->i", b, cho_solve(cho_factor(K), b.T))
+    else:
+        # M y = (1/Lambda) K y with y^T K y = 1: K is near the identity (the bending form
+        # is diagonal in this basis), M is ill-conditioned, so K takes the Cholesky role;
+        # then W^2/Lambda = (b^T y)^2 and the lowest modes have the largest 1/Lambda.
+        m = n - 2
+        _, Y = eigh(M, K, subset_by_index=[m - n_modes, m - 1])
+        total = np.sum((b @ Y) ** 2, axis=1)
+    return total.reshape(np.shape(x)) / np.pi**3
+
+
+def fluctuation_variance(x, sigma_tilde, lp_over_L, *, n_modes=None, resolution=256,
+                         full_output=False):
+    r"""Local variance of thermal shape fluctuations of a stretched filament
+    [thesis eq. 2.43, A.24], in units of :math:`L^2`:
+
+    .. math:: \frac{V(x; \tilde\Sigma)}{L^2} = \frac{L}{\ell_p}\,\frac{1}{\pi^4}
+              \sum_{n \ge 1} \frac{W^{(n)}(x)^2}{\Lambda_n(\tilde\Sigma)},
+
+    summed over the bending modes of eq. 2.40 (the rigid modes :math:`1` and :math:`\xi`
+    are excluded, as in the thesis: the filament's mean orientation stays on the axis),
+    with :math:`W^{(n)}` normalized by eq. A.16. ``x`` in units of L, in [-1/2, 1/2].
+
+    Method: the mode sum is the diagonal of the generalized Green's function of
+    :math:`D_{\tilde\Sigma}` on the complement of the rigid modes, which the
+    Legendre–Galerkin discretization (:mod:`theory.eigen`) at ``resolution`` basis
+    functions gives as :math:`b(\xi)^T K^{-1} b(\xi)` — the sum over *all* its modes, with
+    no truncation. Its error falls as :math:`N^{-3}` (measured: the kernel's third
+    derivative jumps at :math:`x = x'`), so the result is Richardson-extrapolated from
+    :math:`N/2` and :math:`N` and the error estimate is :math:`|V_N - V_{N/2}|/7`.
+    ``n_modes``: sum only the first ``n_modes`` bending modes instead (the thesis used
+    1000); the error estimate then also contains the truncation (full minus truncated).
+    At :math:`\tilde\Sigma = 0` this is :func:`biharmonic_variance` in closed form.
+    ``full_output=True`` returns a :class:`FluctuationVariance`.
+    """
+    from theory.parameters import require_integer
+
+    x = require_in_range("x", x, -0.5, 0.5, low_open=False, high_open=False)
+    sigma_tilde = float(require_in_range("sigma_tilde", sigma_tilde, 0.0, 1e6,
+                                         low_open=False, high_open=False))
+    lp_over_L = float(require_positive("lp_over_L", lp_over_L))
+    n = require_integer("resolution", resolution, 16, 4096)
+    if n_modes is not None:
+        n_modes = require_integer("n_modes", n_modes, 1, n - 3)
+    fine = _variance_kernel(x, sigma_tilde, n, None)
+    coarse = _variance_kernel(x, sigma_tilde, n // 2, None)
+    full = fine + (fine - coarse) / 7.0
+    error = np.abs(fine - coarse) / 7.0
+    if n_modes is None:
+        kernel = full
+    else:
+        kernel = _variance_kernel(x, sigma_tilde, n, n_modes)
+        error = error + np.abs(full - kernel)
+    variance, error = kernel / lp_over_L, error / lp_over_L
+    if not full_output:
+        return np.asarray(variance)[()]
+    return FluctuationVariance(np.asarray(x), np.asarray(variance), np.asarray(error), n,
+                               n_modes)
+
+
+def end_variance(sigma_tilde, lp_over_L, **options):
+    r"""Variance of the end fluctuations :math:`V_e = [V(-L/2) + V(L/2)]/2` in units of
+    :math:`L^2` [thesis fig. 2.12-2.13]; by symmetry :math:`V_e = V(L/2)`. At
+    :math:`\tilde\Sigma = 0`, :math:`V_e\,\ell_p/L^3 = 1/105`. Vectorized over
+    ``sigma_tilde``; ``options`` as in :func:`fluctuation_variance`.
+    """
+    sig = np.asarray(require_in_range("sigma_tilde", sigma_tilde, 0.0, 1e6, low_open=False,
+                                      high_open=False), dtype=float)
+    ends = np.array([-0.5, 0.5])
+    out = [np.mean(fluctuation_variance(ends, float(s), lp_over_L, **options))
+           for s in sig.ravel()]
+    return np.reshape(out, sig.shape)[()]

@@ -15,8 +15,10 @@ from .registry import FIDELITIES, Part, Registry, Resolution, claim, figure
 #: Modules whose import registers the thesis claims and figures, in report order.
 CLAIM_MODULES: tuple[str, ...] = (
     "verification.ch2",
+    "verification.ch2_stability",
     "verification.ch4",
     "verification.ch4_figures",
+    "verification.ch4_buckling",
 )
 
 __all__ = ["CLAIM_MODULES", "FIDELITIES", "Part", "Registry", "Resolution", "claim", "figure"]

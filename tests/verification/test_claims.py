@@ -10,13 +10,17 @@ import verification  # noqa: E402
 from verification.registry import REGISTRY, load  # noqa: E402
 from verification.runner import run, run_claim  # noqa: E402
 
-#: Claim ids are part of the contract (issue "Foundation", section 4).
+#: Claim ids are part of the contract (issues "Foundation" and "Eigenproblems").
 CONTRACT_IDS = {
     "ch2.shear.rod-angle", "ch2.shear.rod-tension", "ch2.shear.buckling",
     "ch2.extension.tension", "ch4.sediment.base-state", "ch4.sediment.shape",
     "ch4.sediment.rotation", "ch4.sediment.trajectory",
+    "ch2.extension.modes", "ch2.buckling.thresholds", "ch2.stretch-coil.density",
+    "ch2.stretch-coil.mean", "ch4.buckling.growth-rate", "ch4.buckling.modes",
 }
-CONTRACT_FIGURES = {"fig2.5", "fig2.6", "fig2.7", "fig4.2", "fig4.3", "fig4.5", "fig4.6"}
+CONTRACT_FIGURES = {"fig2.5", "fig2.6", "fig2.7", "fig4.2", "fig4.3", "fig4.5", "fig4.6",
+                    "fig2.12", "fig2.13", "fig2.14", "fig2.16", "fig2.17", "figA.1",
+                    "fig4.8", "fig4.9", "fig4.10", "fig4.11", "fig4.12"}
 
 
 @pytest.fixture(scope="module")
@@ -37,7 +41,9 @@ def test_every_quick_claim_passes(registry):
     assert not failed
     assert {r.claim for r in records} == set(registry.claims)
     for r in records:  # every measurement says how it was obtained
-        assert r.resolution and "max_length_error" in r.error_indicator, r.id
+        assert r.resolution, r.id
+        if {"N", "dt"} <= set(r.resolution):  # a filament-solver run: its length error
+            assert "max_length_error" in r.error_indicator, r.id
 
 
 def test_a_claim_fails_when_the_resolution_is_too_coarse(registry):
