@@ -21,6 +21,7 @@ from theory.parameters import (
     log_slenderness,
     require_finite,
     require_in_range,
+    require_integer,
     require_positive,
 )
 
@@ -153,8 +154,6 @@ def sigma_tilde_dimensional(viscosity, strain_rate, length, bending_modulus, eps
 
 
 def _mode_index(n):
-    from theory.parameters import require_integer
-
     return np.vectorize(lambda k: require_integer("n", k, 1), otypes=[int])(n)
 
 
@@ -287,8 +286,6 @@ def fluctuation_variance(x, sigma_tilde, lp_over_L, *, n_modes=None, resolution=
     At :math:`\tilde\Sigma = 0` this is :func:`biharmonic_variance` in closed form.
     ``full_output=True`` returns a :class:`FluctuationVariance`.
     """
-    from theory.parameters import require_integer
-
     x = require_in_range("x", x, -0.5, 0.5, low_open=False, high_open=False)
     sigma_tilde = float(require_in_range("sigma_tilde", sigma_tilde, 0.0, 1e6,
                                          low_open=False, high_open=False))
