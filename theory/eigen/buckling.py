@@ -49,7 +49,10 @@ def buckling_problem(epsilon: float = 0.01) -> EigenProblem:
         return (1.0 - r) * s
 
     def accept(mu):
-        return (mu.real > 0) & (np.abs(mu.imag) <= 1e-8 * np.abs(mu))
+        # The thresholds are real; QZ leaves imaginary parts at the discretization's
+        # rounding floor (condition ~ h^-4: ~1e-7 relative for FEM at 250 elements), so
+        # "real" means |Im| below 1e-5 |mu|, far under any genuine complex pair.
+        return (mu.real > 0) & (np.abs(mu.imag) <= 1e-5 * np.abs(mu))
 
     return EigenProblem(Operator(bending=lam1),
                         Operator(tension=tension, advection=advection, mass=1.0),
