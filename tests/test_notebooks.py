@@ -24,7 +24,8 @@ TIMEOUT_S = 600
 
 def test_the_chapter_notebooks_exist():
     names = {p.name for p in NOTEBOOKS}
-    assert {"ch2_simple_flows.ipynb", "ch4_sedimentation.ipynb"} <= names, names
+    assert {"ch2_simple_flows.ipynb", "ch4_sedimentation.ipynb",
+            "ch5_suspension_theory.ipynb"} <= names, names
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])

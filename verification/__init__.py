@@ -19,6 +19,8 @@ CLAIM_MODULES: tuple[str, ...] = (
     "verification.ch4",
     "verification.ch4_figures",
     "verification.ch4_buckling",
+    "verification.ch5",
+    "verification.ch5_figures",
 )
 
 __all__ = ["CLAIM_MODULES", "FIDELITIES", "Part", "Registry", "Resolution", "claim", "figure"]

@@ -10,17 +10,20 @@ import verification  # noqa: E402
 from verification.registry import REGISTRY, load  # noqa: E402
 from verification.runner import run, run_claim  # noqa: E402
 
-#: Claim ids are part of the contract (issues "Foundation" and "Eigenproblems").
+#: Claim ids are part of the contract (issues "Foundation", "Eigenproblems", chapter 5).
 CONTRACT_IDS = {
     "ch2.shear.rod-angle", "ch2.shear.rod-tension", "ch2.shear.buckling",
     "ch2.extension.tension", "ch4.sediment.base-state", "ch4.sediment.shape",
     "ch4.sediment.rotation", "ch4.sediment.trajectory",
     "ch2.extension.modes", "ch2.buckling.thresholds", "ch2.stretch-coil.density",
     "ch2.stretch-coil.mean", "ch4.buckling.growth-rate", "ch4.buckling.modes",
+    "ch5.isotropic", "ch5.base-state", "ch5.brownian", "ch5.flexibility", "ch5.aligned",
 }
 CONTRACT_FIGURES = {"fig2.5", "fig2.6", "fig2.7", "fig4.2", "fig4.3", "fig4.5", "fig4.6",
                     "fig2.12", "fig2.13", "fig2.14", "fig2.16", "fig2.17", "figA.1",
-                    "fig4.8", "fig4.9", "fig4.10", "fig4.11", "fig4.12"}
+                    "fig4.8", "fig4.9", "fig4.10", "fig4.11", "fig4.12",
+                    "fig5.1", "fig5.2", "fig5.3", "fig5.5", "fig5.6", "fig5.7", "fig5.8",
+                    "fig5.9"}
 
 
 @pytest.fixture(scope="module")

@@ -152,7 +152,8 @@ def test_select_claims_and_figures(fake_registry):
 def test_claim_modules_are_listed_in_one_place():
     assert verification.CLAIM_MODULES == ("verification.ch2", "verification.ch2_stability",
                                            "verification.ch4", "verification.ch4_figures",
-                                           "verification.ch4_buckling")
+                                           "verification.ch4_buckling", "verification.ch5",
+                                           "verification.ch5_figures")
 
 
 def test_load_fails_loudly_on_a_missing_module():
