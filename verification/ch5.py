@@ -70,6 +70,21 @@ def _part(quantity, predicted, run, neglected, neglected_reason, suffix, M):
         resolution={"M": M}, note=f"eta = {run.eta:.3g}")
 
 
+def _coefficient_part(quantity, predicted, run, eta, scale, name, M):
+    """The first-order coefficient itself, ``(sigma_m - sigma_m(eta)) * scale`` with
+    ``scale`` = Pe or beta, against ``predicted``: the relative second-order term is the
+    first-order correction |predicted| / scale."""
+    measured = (run.sigma - float(sus.long_wave_growth_rate(eta))) * scale
+    second_order = abs(predicted) / scale
+    return Part(
+        quantity=quantity, predicted=float(predicted), measured=float(measured),
+        tolerance=second_order + _spectral_bound(run) * scale / abs(predicted),
+        reason=f"relative O({name}^-1) second-order term ({second_order:.2g}), plus the "
+               f"spectral bound times {name}",
+        suffix="coefficient", error_indicator={"spectral_change": run.error_estimate},
+        resolution={"M": M})
+
+
 def _direct_effects(beta, Pe):
     """Size of the neglected direct effects on sigma (Brownian + flexibility, 5.3.4)."""
     brownian, flexible = sus.direct_effect_sizes(beta, Pe, EPSILON, N)
@@ -167,17 +182,10 @@ def brownian_claim(res):
     # the correction itself: (sigma_m(Pe) - sigma_m(eta)) Pe at the largest Pe
     Pe = BROWNIAN_PES[-1]
     eta = float(sus.anisotropy_parameter(Pe, BROWNIAN_BETA, EPSILON))
-    run = spectral(0.0, BROWNIAN_BETA, Pe, M)
-    predicted = -lam3 / (2 * omega_m) * float(sus.L1(eta) / sus.J1(eta))
-    measured = (run.sigma - float(sus.long_wave_growth_rate(eta))) * Pe
-    x = abs(predicted) / Pe
-    parts.append(Part(
-        quantity="Pe (sigma_m - sigma_m(eta)), beta = 1e6, Pe = 1e6",
-        predicted=predicted, measured=float(measured),
-        tolerance=x + _spectral_bound(run) * Pe / abs(predicted),
-        reason="relative O(Pe^-1) second-order term x, plus the spectral bound times Pe",
-        suffix="coefficient", error_indicator={"spectral_change": run.error_estimate},
-        resolution={"M": M}))
+    parts.append(_coefficient_part(
+        "Pe (sigma_m - sigma_m(eta)), beta = 1e6, Pe = 1e6",
+        -lam3 / (2 * omega_m) * float(sus.L1(eta) / sus.J1(eta)),
+        spectral(0.0, BROWNIAN_BETA, Pe, M), eta, Pe, "Pe", M))
     parts.append(_brownian_k2_part(M))
     return parts
 
@@ -249,17 +257,10 @@ def flexibility_claim(res):
                            "the O(beta^-2) term y^2, y = the first-order correction",
                            f"beta{beta:g}", M))
     beta = FLEXIBILITY_BETAS[-1]
-    run = spectral(0.0, beta, Pe_for(eta, beta), M)
-    predicted = -A / (8 * omega_m * eta) * ratio
-    measured = (run.sigma - float(sus.long_wave_growth_rate(eta))) * beta
-    y = abs(predicted) / beta
-    parts.append(Part(
-        quantity="beta (sigma_m - sigma_m(eta)), eta = 1, beta = 1000",
-        predicted=predicted, measured=float(measured),
-        tolerance=y + _spectral_bound(run) * beta / abs(predicted),
-        reason="relative O(beta^-1) second-order term y, plus the spectral bound times beta",
-        suffix="coefficient", error_indicator={"spectral_change": run.error_estimate},
-        resolution={"M": M}))
+    parts.append(_coefficient_part(
+        "beta (sigma_m - sigma_m(eta)), eta = 1, beta = 1000",
+        -A / (8 * omega_m * eta) * ratio, spectral(0.0, beta, Pe_for(eta, beta), M), eta,
+        beta, "beta", M))
     return parts
 
 

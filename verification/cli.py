@@ -1,15 +1,18 @@
-"""Command line: ``python -m verification [run|list|figures|trade] ...``.
+"""Command line: ``python -m verification [run|list|figures|trade|errata] ...``.
 
 ``--only PATTERN`` (repeatable; a claim runs if any pattern selects it) is an fnmatch glob,
 case-sensitive, over claim ids: ``'ch4.sediment.*'`` selects every claim under
 ``ch4.sediment``; ``'ch2.shear.rod-angle.*'`` selects that claim with all of its parts; a
 pattern naming parts (``'ch2.shear.rod-angle.17pi18'``) runs the claim and reports only
-those parts. For ``figures`` the glob is over figure ids.
+those parts. For ``figures`` the glob is over figure ids; for ``errata`` over equation labels
+(``'4.6*'``) or ``"<equation>: <quantity>"`` ids.
 
 Exit status: 0 when every reported part passed (and every figure was written), 1 when
 something failed, raised, or nothing ran at all, 2 for a usage or configuration error (an
 unimportable claim module, a pattern that selects nothing). ``trade`` exits 1 only when a
-claim raised: coarse rungs of a ladder are expected to miss their tolerance. JSON files
+claim raised: coarse rungs of a ladder are expected to miss their tolerance; ``errata``
+exits 1 when a derivation raised or an implementation disagrees with its derivation
+(an erratum in the thesis is a finding, not a failure). JSON files
 are strict JSON: non-finite numbers are written as ``null`` (the row's ``note`` says why).
 """
 
@@ -22,13 +25,14 @@ from collections.abc import Sequence
 from datetime import datetime
 from pathlib import Path
 
+from . import errata as errata_mod
 from . import registry as registry_mod
 from . import report
 from .figures import DPI, use_agg, write_figures
 from .registry import FIDELITIES, ClaimModuleError, Registry
 from .runner import run, run_trade
 
-COMMANDS = ("run", "list", "figures", "trade")
+COMMANDS = ("run", "list", "figures", "trade", "errata")
 DEFAULT_OUT = "verification-report"
 
 
@@ -77,6 +81,16 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("trade", help="error vs. wall time along each claim's resolution ladder")
     only(p)
     p.add_argument("--json", type=Path, metavar="FILE", help="also write the JSON rows here")
+    out(p)
+
+    p = sub.add_parser("errata", help="derive the thesis's closed forms (sympy), compare "
+                       "them with the printed formulas and the implementation")
+    p.add_argument("--only", action="append", metavar="PATTERN", default=[],
+                   help="fnmatch glob over equation labels or '<equation>: <quantity>' ids")
+    p.add_argument("--fidelity", choices=FIDELITIES, default="quick",
+                   help="quick (default) or paper (also the derivations marked slow)")
+    p.add_argument("--json", nargs="?", const="", default=None, metavar="FILE",
+                   help="also write the JSON rows (to FILE; default DIR/errata.json)")
     out(p)
     return parser
 
@@ -177,6 +191,25 @@ def cmd_trade(args: argparse.Namespace, reg: Registry) -> int:
     return 1 if any(r.status == "error" for r in records) else 0
 
 
+def cmd_errata(args: argparse.Namespace) -> int:
+    start = time.perf_counter()
+    results = errata_mod.run(args.only, include_slow=args.fidelity == "paper",
+                             progress=sys.stderr)
+    if args.only and not results:
+        raise UsageError(f"--only {args.only} selects no formula")
+    elapsed = time.perf_counter() - start
+    print(errata_mod.table(results), end="")
+    print(errata_mod.summary(results, elapsed))
+    md = errata_mod.markdown(results, when=_now(), machine=report.machine_info(),
+                             elapsed=elapsed)
+    paths = [_write(args.out / "errata.md", md)]
+    if args.json is not None:
+        json_path = Path(args.json) if args.json else args.out / "errata.json"
+        paths.append(_write(json_path, report.to_json(errata_mod.rows(results))))
+    print("wrote " + ", ".join(map(str, paths)), file=sys.stderr)
+    return errata_mod.exit_status(results)
+
+
 def main(argv: Sequence[str] | None = None, *, registry: Registry | None = None,
          modules: Sequence[str] | None = None) -> int:
     """Entry point; returns the exit status.
@@ -191,6 +224,8 @@ def main(argv: Sequence[str] | None = None, *, registry: Registry | None = None,
     args = build_parser().parse_args(argv)
     use_agg()  # before any claim module can import pyplot
     try:
+        if args.command == "errata":      # derivations only: no claim module is needed
+            return cmd_errata(args)
         if registry is None:
             import verification
 

@@ -1,0 +1,76 @@
+r"""Symbolic (sympy) derivations of the thesis's closed forms, one module per chapter or
+appendix, compared with the formulas as printed and with their implementation in
+:mod:`theory`.
+
+Each chapter module registers its formulas in :data:`registry.FORMULAS` on import (see
+:mod:`theory.derivations.registry` for what a formula holds and how its status —
+``confirmed``, ``erratum``, ``not-derived`` — is decided). :func:`load` imports the
+modules; :func:`check_all` derives and compares every formula. ``python -m verification
+errata`` prints the table and writes ``verification-report/errata.md``.
+
+Modules (:data:`MODULES`): ``ch2`` (rods and filaments in simple flows, with appendix A),
+``ch3`` (Brownian rods, with appendix B), ``ch4`` (sedimentation), ``appendix_c`` (the
+uniform-thickness filament), ``appendix_d``, ``ch5`` (suspensions, with appendix F).
+"""
+
+from __future__ import annotations
+
+import fnmatch
+import importlib
+from collections.abc import Sequence
+
+from . import registry
+from .registry import FORMULAS, STATUSES, Formula, Result, check, compare, formula, not_derived
+
+__all__ = ["MODULES", "FORMULAS", "STATUSES", "Formula", "Result", "check", "check_all",
+           "compare", "formula", "load", "not_derived", "select"]
+
+MODULES: tuple[str, ...] = (
+    "theory.derivations.ch2",
+    "theory.derivations.ch3",
+    "theory.derivations.ch4",
+    "theory.derivations.appendix_c",
+    "theory.derivations.appendix_d",
+    "theory.derivations.ch5",
+)
+
+
+def load(modules: Sequence[str] | None = None) -> list[Formula]:
+    """Import the chapter modules (default :data:`MODULES`), registering their formulas;
+    returns the registry."""
+    for name in MODULES if modules is None else modules:
+        importlib.import_module(name)
+    return registry.FORMULAS
+
+
+def select(patterns: Sequence[str] | None = None, *, include_slow: bool = False) -> list[Formula]:
+    """Registered formulas whose equation label or ``"<equation>: <quantity>"`` id matches
+    any fnmatch ``pattern`` (all when none), slow ones only with ``include_slow``; in the
+    order of :data:`MODULES`, and within a module in registration order."""
+    chosen = []
+    for f in registry.FORMULAS:
+        if f.slow and not include_slow:
+            continue
+        if patterns and not any(fnmatch.fnmatchcase(f.equation, p)
+                                or fnmatch.fnmatchcase(f.id, p) for p in patterns):
+            continue
+        chosen.append(f)
+    # chapter order (MODULES), whatever order the modules happened to be imported in
+    rank = {name: i for i, name in enumerate(MODULES)}
+    return sorted(chosen, key=lambda f: rank.get(f.module, len(rank)))
+
+
+def check_all(patterns: Sequence[str] | None = None, *, include_slow: bool = False,
+              progress=None) -> list[Result]:
+    """Load every module and check the selected formulas, in registration order."""
+    load()
+    results = []
+    chosen = select(patterns, include_slow=include_slow)
+    for i, f in enumerate(chosen, 1):
+        if progress is not None:
+            print(f"[{i}/{len(chosen)}] {f.id} ...", end=" ", file=progress, flush=True)
+        r = check(f)
+        if progress is not None:
+            print(f"{r.status} ({r.method}, {r.wall_s:.2f} s)", file=progress, flush=True)
+        results.append(r)
+    return results

@@ -1,0 +1,1173 @@
+r"""Chapter 4: sedimentation of a flexible filament, derived with sympy [thesis ch. 4].
+
+Scene: the spheroidal filament :math:`r(s) = 2\sqrt{s(1-s)}` (so :math:`c = \ln(1/\epsilon^2)`
+is constant), weight density :math:`F_g(s)\hat{\boldsymbol y}`, stiffness ``"uniform-material"``
+(:math:`B = r^4`) or ``"constant"`` (:math:`B = 1`); arc length :math:`s \in [0, 1]`, body frame
+:math:`\hat{\boldsymbol t} = \sin\theta\,\hat{\boldsymbol x} - \cos\theta\,\hat{\boldsymbol y}`,
+:math:`\hat{\boldsymbol n} = \cos\theta\,\hat{\boldsymbol x} + \sin\theta\,\hat{\boldsymbol y}`
+[thesis eq. 4.13-4.14].
+
+The integral operators :math:`S` and :math:`P` of [thesis eq. 4.10-4.11] are applied exactly to
+polynomials (:func:`S_op`, :func:`P_op`): the integrands are a sign times a polynomial in
+:math:`s'`, so splitting the integral at :math:`s' = s` integrates them in closed form. This
+is independent of :mod:`theory.exact_polynomials`, which the implementations use.
+
+Derived here (section 4.2-4.3, weakly flexible filament):
+
+- the fluid force (4.3) from the energy (4.1) (Euler-Lagrange equation); the weight density
+  and stiffness of the spheroid [text after 4.9];
+- the tangential and normal projections (4.20)-(4.21) of the slender-body equation (4.8)
+  for the straight filament, from the operators (1.11)-(1.12);
+- their Legendre/polynomial solution: (4.22) velocity, (4.23), (4.24), and
+  :math:`\theta_t^{(0)} = 0`; (4.25) tension; (4.27) :math:`B h_{ss}`; (4.29), (4.37) shapes;
+- the projection of (4.30) on :math:`s - 1/2` giving (4.31)-(4.32) for any shape :math:`h`;
+  :math:`I_1, I_2, I_3` (4.33)-(4.35) and :math:`A` for both stiffness profiles, and the bounds
+  on :math:`\epsilon` where :math:`A > 0` (printed decimals 0.17, 0.19);
+- (4.38) rotation rate, (4.39) orientation, (4.40)-(4.41) velocities and the terminal
+  speed (-10.21), (4.42)-(4.43) trajectory, (4.44) implicit path, (4.45) drift and its
+  maximum, the cloud mean and variance [section 4.3.2].
+
+Section 4.4 (buckling): the base state (4.47)-(4.49); the linearization (4.52)-(4.53) of
+(4.8) about it, with :math:`T_1 = 0`; the Fourier coupling coefficients
+(4.58)-(4.61) as exact integrals over the half filament; (4.62) from (4.53) with the
+large-wavenumber symbols (D.8)-(D.11) averaged by (D.19); the growth rates (4.64)-(4.67),
+the wave speed, :math:`k^*`, :math:`k_m` and :math:`\beta^*` (printed 0.0030); the stiffness
+quoted in the conclusion [section 4.5].
+
+Not derived (recorded with the reason): the tension equation (4.9) and the
+:math:`O(\beta^{-1})` balance (4.30), the starting point of (4.31)-(4.32).
+
+Errata found: (4.52) has :math:`S[T_1]` where the linearization gives :math:`S[T_1']`
+(its conclusion :math:`T_1 = 0` stands); the diagonal of (4.60) has :math:`-16\pi i k` where
+the term :math:`2B_s u_{sss}` gives :math:`-4i(4\pi k)^3`; the slip carries into the imaginary
+(wave) parts of (4.65) (both lines) and (4.67); their real parts, and so
+:math:`k^*, k_m, \beta^*`, are right. The conclusion writes :math:`16 s^2 (1 - s^2)` for
+:math:`16 s^2 (1-s)^2`.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+
+import sympy as sp
+
+from theory import sedimentation as sed
+
+from .registry import formula, not_derived
+
+# ----------------------------------------------------------------------------------------
+# symbols (shared by the derived and the printed forms: matched by name)
+# ----------------------------------------------------------------------------------------
+s = sp.Symbol("s", real=True)
+_sp = sp.Symbol("s_prime", real=True)           # integration variable s'
+theta, theta0, theta_t, theta1 = sp.symbols("theta theta0 theta_t theta1", real=True)
+c, A, beta, t = sp.symbols("c A beta t", positive=True)
+X = sp.Symbol("X", real=True)
+epsilon = sp.Symbol("epsilon", positive=True)
+k = sp.Symbol("k", positive=True)                # wavenumber in the growth rates
+k_int, m_int = sp.symbols("k m", integer=True)   # mode indices in the coupling coefficients
+a_k, b_k, uhat_k = sp.symbols("a_k b_k uhat_k")
+HALF = sp.Rational(1, 2)
+
+T_HAT = sp.Matrix([sp.sin(theta), -sp.cos(theta)])   # [thesis eq. 4.13]
+N_HAT = sp.Matrix([sp.cos(theta), sp.sin(theta)])    # [thesis eq. 4.14]
+Y_HAT = sp.Matrix([0, 1])
+
+#: A as printed after (4.36) and (4.37); also used to make samples where A and c agree.
+A_PRINTED = {"uniform-material": 3 * (c - sp.Rational(7, 2)) / 80,
+             "constant": 11 * (c - sp.Rational(369, 110)) / 420}
+
+
+def _eps(c_value: float) -> float:
+    """The aspect ratio of a sample's c = ln(1/epsilon^2), for the implementations."""
+    return math.exp(-c_value / 2)
+
+
+def _sample(**values):
+    """A sample point with exact string values and, when c is given, the A of the
+    uniform-material profile at that c (the profile of the thesis's formulas 4.38-4.45)."""
+    out = {name: str(v) for name, v in values.items()}
+    if "c" in values:
+        out["A"] = str(A_PRINTED["uniform-material"].subs(c, sp.nsimplify(values["c"])))
+    return out
+
+
+# ----------------------------------------------------------------------------------------
+# exact S and P on polynomials [thesis eq. 4.10-4.11]
+# ----------------------------------------------------------------------------------------
+def _poly_integral(expr, var, lower, upper):
+    """Definite integral of a polynomial in ``var`` (other symbols are coefficients)."""
+    anti = sp.Poly(sp.expand(expr), var).integrate().as_expr()
+    return anti.subs(var, upper) - anti.subs(var, lower)
+
+
+def _exact_quotient(numerator, divisor):
+    """numerator / divisor as a polynomial in s'; the division must leave no remainder."""
+    q, r = sp.div(sp.expand(numerator), divisor, _sp)
+    if sp.expand(r) != 0:
+        raise ArithmeticError("the division is not exact")
+    return q
+
+
+def _divided_difference(g):
+    r""":math:`\Delta g(s, s') = (g(s') - g(s))/(s' - s)`, a polynomial in :math:`s, s'`."""
+    return _exact_quotient(g.subs(s, _sp) - g, _sp - s)
+
+
+@functools.cache
+def _S_monomial(n):
+    r""":math:`S[s^n]`: the integrand is :math:`\pm\Delta g(s, s')` for :math:`s' \gtrless s`,
+    so :math:`S[g] = \int_s^1 \Delta g\,ds' - \int_0^s \Delta g\,ds'`."""
+    d = _divided_difference(s**n)
+    return sp.expand(_poly_integral(d, _sp, s, 1) - _poly_integral(d, _sp, 0, s))
+
+
+@functools.cache
+def _P_monomial(n):
+    r""":math:`P[s^n]`: :math:`Q = (\Delta g - g_s(s'))/(s - s')` is a polynomial (the numerator
+    vanishes at :math:`s' = s`) and :math:`1/|s'-s| = \pm 1/(s - s')` for :math:`s' \lessgtr s`,
+    so :math:`P[g] = \int_0^s Q\,ds' - \int_s^1 Q\,ds'`."""
+    g = s**n
+    q = _exact_quotient(_divided_difference(g) - sp.diff(g, s).subs(s, _sp), s - _sp)
+    return sp.expand(_poly_integral(q, _sp, 0, s) - _poly_integral(q, _sp, s, 1))
+
+
+def _apply_linear(monomial_image, g):
+    """A linear operator on a polynomial g(s) (other symbols are coefficients), term by term."""
+    poly = sp.Poly(sp.expand(g), s)
+    return sp.expand(sum(coeff * monomial_image(n) for (n,), coeff in poly.terms()))
+
+
+def S_op(g):
+    r""":math:`S[g](s) = \int_0^1 (g(s') - g(s))/|s' - s|\,ds'` for a polynomial :math:`g(s)`
+    [thesis eq. 4.10], exactly."""
+    return _apply_linear(_S_monomial, g)
+
+
+def P_op(g):
+    r""":math:`P[g](s) = \int_0^1 (\Delta g(s, s') - g_s(s'))/|s' - s|\,ds'` for a polynomial
+    :math:`g(s)`, :math:`\Delta g(s, s') = (g(s) - g(s'))/(s - s')` [thesis eq. 4.10-4.11],
+    exactly."""
+    return _apply_linear(_P_monomial, g)
+
+
+def _generic(name, degree):
+    """A polynomial in s of the given degree with symbolic coefficients name0, name1, ..."""
+    coeffs = sp.symbols(f"{name}0:{degree + 1}")
+    return sum(a * s**i for i, a in enumerate(coeffs)), coeffs
+
+
+def _integral01(expr):
+    return _poly_integral(expr, s, 0, 1)
+
+
+def _solve_identity(residual, constraints, unknowns):
+    """Solve 'residual(s) = 0 for every s' (its coefficients in s) plus the constraints."""
+    equations = sp.Poly(sp.expand(residual), s).all_coeffs() + list(constraints)
+    solutions = sp.solve(equations, unknowns, dict=True)
+    if len(solutions) != 1:
+        raise ArithmeticError(f"expected one solution, found {len(solutions)}")
+    return solutions[0]
+
+
+# ----------------------------------------------------------------------------------------
+# energetics and the equations taken as starting points [thesis 4.2]
+# ----------------------------------------------------------------------------------------
+@formula("4.3", "fluid force per length f (one Cartesian component)",
+         printed=lambda: (-sp.Function("F_g")(s) - sp.diff(sp.Function("T")(s)
+                          * sp.Function("x")(s).diff(s), s)
+                          + sp.diff(sp.Function("B")(s) * sp.Function("x")(s).diff(s, 2), s, 2)))
+def fluid_force():
+    r"""Start: the energy (4.1); its Euler-Lagrange equation (the vanishing of the bulk term of
+    the first variation (4.2)), solved for :math:`f`. Each Cartesian component of
+    :math:`\boldsymbol x` enters (4.1) alike [thesis eq. 4.1-4.3]."""
+    x, B, T, f, Fg = (sp.Function(n)(s) for n in ("x", "B", "T", "f", "F_g"))
+    density = (B * x.diff(s, 2) ** 2 / 2 + T * (x.diff(s) ** 2 - 1) / 2 - f * x - Fg * x)
+    (equation,) = sp.euler_equations(density, x, s)
+    (force,) = sp.solve(equation.lhs - equation.rhs, f)
+    return sp.expand(force)
+
+
+not_derived("4.9", "tension equation",
+            "needs the inextensibility constraint applied to (4.8) for a general curved shape "
+            "with the full non-local operator K (Tornberg & Shelley [28]); used by the solvers, "
+            "checked there", module=__name__)
+not_derived("4.30", "O(1/beta) normal balance",
+            "the second-order expansion of (4.8) in 1/beta (curved shape, T^(1), perturbed "
+            "frame) is not carried out here; (4.30) is the starting point of 4.31-4.32",
+            module=__name__)
+
+
+# ----------------------------------------------------------------------------------------
+# the spheroidal filament [thesis text after eq. 4.9]
+# ----------------------------------------------------------------------------------------
+R_SPHEROID = 2 * sp.sqrt(s * (1 - s))
+
+
+@formula("4.9", "weight density F_g of the spheroid",
+         printed=lambda: -6 * s * (1 - s))
+def weight_density():
+    r"""Weight per length :math:`\propto r(s)^2` with :math:`\int_0^1 F_g\,ds = -1` (the
+    scaling of (4.7)), :math:`r = 2\sqrt{s(1-s)}` [thesis eq. 4.7, text after 4.9]."""
+    area = sp.expand(R_SPHEROID**2)
+    return sp.expand(-area / _integral01(area))
+
+
+def _stiffness(stiffness):
+    """B(s): r^4 for a uniform material, 1 for the thesis's simulations [thesis 4.2.2]."""
+    return sp.expand(R_SPHEROID**4) if stiffness == "uniform-material" else sp.Integer(1)
+
+
+@formula("4.9", "stiffness B = r^4 of the uniform-material spheroid",
+         printed=lambda: 16 * s**2 * (1 - s) ** 2)
+def stiffness_uniform_material():
+    r""":math:`B = EI \propto r^4` [thesis text after eq. 4.1 and 4.9]."""
+    return _stiffness("uniform-material")
+
+
+@formula("sec. 4.5", "stiffness B of the spheroid quoted in the conclusion",
+         printed=lambda: 16 * s**2 * (1 - s**2), samples=[{"s": "3/10"}, {"s": "4/5"}],
+         simplify=False,  # an erratum: simplify cannot succeed
+         note="16 s^2 (1 - s^2) for 16 s^2 (1 - s)^2 = r(s)^4 (a transcription slip; "
+              "the text after 4.9 and 4.46 has it right)")
+def stiffness_in_conclusion():
+    r"""The conclusion restates :math:`B(s) = r(s)^4` [thesis section 4.5]."""
+    return _stiffness("uniform-material")
+
+
+# ----------------------------------------------------------------------------------------
+# leading order of the weakly flexible filament [thesis 4.3.1]
+# ----------------------------------------------------------------------------------------
+def _straight_filament_velocity(T, M, Fg):
+    r"""Right side of (4.8), :math:`-\Lambda[f] - K[f]`, for the straight filament
+    :math:`\boldsymbol x = \boldsymbol r + (s - 1/2)\hat{\boldsymbol t}` with the force at
+    leading order, :math:`f = -F_g\hat{\boldsymbol y} - T_s\hat{\boldsymbol t}
+    + M\hat{\boldsymbol n}` (:math:`M = (B u_{ss})_{ss}`: :math:`\beta (B\boldsymbol x_{ss})_{ss}`
+    with :math:`\boldsymbol d = \beta^{-1} u \hat{\boldsymbol n}` [eq. 4.7, 4.16]).
+    Vectors are written in the orthonormal body frame, so the components are the
+    (tangential, normal) projections."""
+    if (T_HAT.dot(T_HAT), N_HAT.dot(N_HAT), T_HAT.dot(N_HAT)) != (1, 1, 0):
+        if sp.simplify(T_HAT.dot(T_HAT) - 1) != 0 or sp.simplify(T_HAT.dot(N_HAT)) != 0:
+            raise ArithmeticError("the body frame is not orthonormal")
+    t_b, n_b = sp.Matrix([1, 0]), sp.Matrix([0, 1])
+    y_b = sp.Matrix([Y_HAT.dot(T_HAT), Y_HAT.dot(N_HAT)])     # y = -cos(theta) t + sin(theta) n
+    f = -Fg * y_b - sp.diff(T, s) * t_b + M * n_b
+    tt = t_b * t_b.T
+    local = ((c + 1) * sp.eye(2) + (c - 3) * tt) * f                 # (1.11), x_s = t
+    # (1.12): r(s, s') = (s - s') t, so r r^T / |r|^2 = t t^T and |r| = |s - s'|:
+    # the kernel (I + t t^T)(f(s') - f(s))/|s - s'| integrates to (I + t t^T) S[f].
+    r = (s - _sp) * t_b
+    rr = (r * r.T / (r.T * r)[0]).applyfunc(sp.cancel)
+    nonlocal_ = (sp.eye(2) + rr) * f.applyfunc(S_op)
+    return [sp.expand(v) for v in -local - nonlocal_]
+
+
+_T_GEN, _ = _generic("tau", 4)      # a generic tension polynomial
+_M_GEN, _ = _generic("mu", 4)       # a generic (B u_ss)_ss
+_FG_GEN, _ = _generic("f", 2)       # a generic weight density
+
+
+@formula("4.20-4.21", "tangential and normal projections of (4.8), straight filament",
+         printed=lambda: sp.Matrix([
+             2 * (c - 1) * (sp.diff(_T_GEN, s) - _FG_GEN * sp.cos(theta))
+             + 2 * S_op(sp.diff(_T_GEN, s) - _FG_GEN * sp.cos(theta)),
+             -(c + 1) * (_M_GEN - _FG_GEN * sp.sin(theta))
+             - S_op(_M_GEN - _FG_GEN * sp.sin(theta))]))
+def straight_filament_projections():
+    r"""Start: (4.8) with the local operator (1.11) and the non-local operator (1.12) for the
+    straight filament at leading order in :math:`\beta^{-1}`, generic polynomial
+    :math:`T(s)`, :math:`(B u_{ss})_{ss}` and :math:`F_g(s)`; dotted with
+    :math:`\hat{\boldsymbol t}` and :math:`\hat{\boldsymbol n}` these are :math:`U^{(0)}` and
+    :math:`V^{(0)} + (s - 1/2)\theta^{(0)}_t` [thesis eq. 4.20-4.21]."""
+    return sp.Matrix(_straight_filament_velocity(_T_GEN, _M_GEN, _FG_GEN))
+
+
+def _solve_tangential(total, degree=4):
+    r"""Solve :math:`U = 2(c-1) g + 2 S[g]` (U constant) with :math:`\int_0^1 g = ` total
+    for :math:`U` and a polynomial :math:`g` (Legendre modes: :math:`(c - 1 + \lambda_n)
+    g_n = 0` for :math:`n \ge 1`)."""
+    g, coeffs = _generic("g", degree)
+    U = sp.Symbol("U")
+    sol = _solve_identity(U - 2 * (c - 1) * g - 2 * S_op(g), [_integral01(g) - total],
+                          [U, *coeffs])
+    return sp.simplify(sol[U]), sp.simplify(g.subs(sol))
+
+
+def _solve_normal(total, degree=4):
+    r"""Solve :math:`V + (s - 1/2)\theta_t = -(c+1) w - S[w]` with :math:`\int_0^1 w = ` total
+    for :math:`V` and a polynomial :math:`w`, :math:`\theta_t` left free."""
+    w, coeffs = _generic("w", degree)
+    V = sp.Symbol("V")
+    sol = _solve_identity(V + (s - HALF) * theta_t + (c + 1) * w + S_op(w),
+                          [_integral01(w) - total], [V, *coeffs])
+    return sp.simplify(sol[V]), sp.simplify(w.subs(sol))
+
+
+@sp.cacheit
+def _leading_order():
+    r"""(U, g, V, w) of (4.20)-(4.21): :math:`g = T_s - F_g\cos\theta`, :math:`w = (Bu_{ss})_{ss}
+    - F_g\sin\theta`. The end conditions fix the means: :math:`T(0) = T(1) = 0` (free ends,
+    4.5) gives :math:`\int g = -\cos\theta\int F_g`, and :math:`(Bu_{ss})_s = 0` at the ends
+    (4.5 at leading order) gives :math:`\int w = -\sin\theta\int F_g`."""
+    weight = _integral01(weight_density())            # = -1
+    U, g = _solve_tangential(-sp.cos(theta) * weight)
+    V, w = _solve_normal(-sp.sin(theta) * weight)
+    return U, g, V, w
+
+
+@formula("4.22", "leading-order velocity U^(0) (x, y components)",
+         printed=lambda: 2 * (c - 1) * sp.cos(theta) * T_HAT - (c + 1) * sp.sin(theta) * N_HAT,
+         samples=[_sample(theta="7/10", c=9), _sample(theta="-2", c="23/2")],
+         implementation=lambda p: sed.leading_order_velocity(p["theta"], _eps(p["c"])))
+def leading_order_velocity():
+    r"""Start: (4.20)-(4.21) solved in the polynomial (Legendre) basis, :math:`S[\mathcal L_n]
+    = \lambda_n\mathcal L_n`; :math:`\boldsymbol U^{(0)} = U^{(0)}\hat{\boldsymbol t}
+    + V^{(0)}\hat{\boldsymbol n}` [thesis eq. 4.20-4.22]."""
+    U, _, V, _ = _leading_order()
+    return (U * T_HAT + V * N_HAT).applyfunc(sp.simplify)
+
+
+@formula("4.23", "T_s^(0) - F_g cos(theta)", printed=lambda: sp.cos(theta))
+def tangential_force_balance():
+    r"""The polynomial :math:`g = T^{(0)}_s - F_g\cos\theta^{(0)}` solving (4.20)
+    [thesis eq. 4.23]."""
+    return _leading_order()[1]
+
+
+@formula("4.24", "(B u_ss)_ss - (F_g + 1) sin(theta)",
+         printed=lambda: (s - HALF) / (1 - c) * theta_t)
+def normal_force_balance():
+    r"""The polynomial :math:`w - \sin\theta` with :math:`w` solving (4.21) [thesis eq. 4.24]."""
+    return sp.factor(_leading_order()[3] - sp.sin(theta))
+
+
+@formula("4.24", "theta_t^(0) (text after 4.25)", printed=lambda: sp.Integer(0))
+def no_fast_rotation():
+    r"""Multiply (4.24) by :math:`s - 1/2` and integrate, with :math:`N = B u_{ss}` a generic
+    polynomial obeying :math:`N = N_s = 0` at both ends (4.4, 4.5) [thesis text after 4.25]."""
+    q, _ = _generic("q", 2)
+    N = s**2 * (1 - s) ** 2 * q            # the general polynomial with those end conditions
+    lhs = sp.diff(N, s, 2) - (weight_density() + 1) * sp.sin(theta)
+    balance = _integral01((s - HALF) * (lhs - normal_force_balance()))
+    return sp.solve(balance, theta_t)[0]
+
+
+@formula("4.25", "leading-order tension T^(0)",
+         printed=lambda: s * (1 - 2 * s) * (1 - s) * sp.cos(theta),
+         samples=[{"s": "3/10", "theta": "7/10"}, {"s": "4/5", "theta": "-2"}],
+         implementation=lambda p: sed.leading_order_tension(p["s"], p["theta"]))
+def leading_order_tension():
+    r"""Integrate (4.23) from the free end :math:`T(0) = 0`; :math:`T(1) = 0` follows
+    [thesis eq. 4.23, 4.25]."""
+    Ts = tangential_force_balance() + weight_density() * sp.cos(theta)
+    T = sp.integrate(Ts.subs(s, _sp), (_sp, 0, s))
+    if sp.simplify(T.subs(s, 1)) != 0:
+        raise ArithmeticError("the tension does not vanish at the leading end")
+    return sp.factor(T)
+
+
+@formula("4.27", "B h_ss", printed=lambda: s**2 * (1 - s) ** 2 / 2)
+def bending_moment():
+    r"""Integrate (4.24) twice with :math:`\theta_t^{(0)} = 0`, :math:`N = B u_{ss}` and
+    :math:`N = N_s = 0` at :math:`s = 0` (4.4-4.5); :math:`u = h\sin\theta` (4.26)
+    [thesis eq. 4.24, 4.26-4.27]."""
+    N_ss = (weight_density() + 1) * sp.sin(theta) + normal_force_balance().subs(
+        theta_t, no_fast_rotation())
+    N_s = sp.integrate(N_ss.subs(s, _sp), (_sp, 0, s))
+    N = sp.integrate(N_s.subs(s, _sp), (_sp, 0, s))
+    if sp.simplify(N.subs(s, 1)) != 0 or sp.simplify(N_s.subs(s, 1)) != 0:
+        raise ArithmeticError("the end conditions at s = 1 are not met")
+    return sp.factor(N / sp.sin(theta))
+
+
+@sp.cacheit
+def _shape(stiffness):
+    r"""h from :math:`B h_{ss}` with :math:`h(1/2) = h_s(1/2) = 0` [thesis eq. 4.27-4.28]."""
+    h_ss = sp.cancel(bending_moment() / _stiffness(stiffness))
+    h_s = sp.integrate(h_ss.subs(s, _sp), (_sp, HALF, s))
+    return sp.expand(sp.integrate(h_s.subs(s, _sp), (_sp, HALF, s)))
+
+
+@formula("4.29", "shape h, uniform-material B = r^4",
+         printed=lambda: (s - HALF) ** 2 / 64,
+         samples=[{"s": "1/5"}, {"s": "9/10"}],
+         implementation=lambda p: sed.shape(p["s"], "uniform-material"))
+def shape_uniform_material():
+    r""":math:`B = 16 s^2(1-s)^2` in (4.27)-(4.28) [thesis eq. 4.29]."""
+    return _shape("uniform-material")
+
+
+@formula("4.37", "shape h, constant B = 1",
+         printed=lambda: ((s - HALF) ** 2 - sp.Rational(4, 3) * (s - HALF) ** 4
+                          + sp.Rational(16, 15) * (s - HALF) ** 6) / 64,
+         samples=[{"s": "1/5"}, {"s": "9/10"}],
+         implementation=lambda p: sed.shape(p["s"], "constant"))
+def shape_constant():
+    r""":math:`B = 1` in (4.27)-(4.28) [thesis eq. 4.37]."""
+    return _shape("constant")
+
+
+def _integrals(h):
+    r""":math:`(I_1, I_2, I_3)` of a polynomial shape by their definitions
+    [thesis eq. 4.33-4.35]."""
+    return (_integral01((1 - 6 * s + 6 * s**2) * h),
+            _integral01((s - HALF) * sp.diff(h, s)),
+            _integral01((s - HALF) * P_op(h)))
+
+
+_H_GEN, _ = _generic("h", 6)        # a generic shape polynomial
+
+
+def _rotation_A(I1, I2, I3):
+    """A in terms of I1, I2, I3 [thesis eq. 4.32]."""
+    return 12 * ((c - 1) * I1 + (c - 5) * I2 + I3)
+
+
+@formula("4.31-4.32", "slow rotation rate theta_tau + theta_t^(1), any shape h",
+         printed=lambda: _rotation_A(*_integrals(_H_GEN)) / 2 * sp.sin(2 * theta))
+def slow_rotation_rate():
+    r"""Start: (4.30) with :math:`T^{(0)}` (4.25), :math:`u = h\sin\theta` for a generic
+    polynomial :math:`h`, :math:`N_1 = B u_{1,ss}` generic with :math:`N_1 = N_{1,s} = 0` at
+    the ends and :math:`\theta^{(1)}` free; multiply by :math:`s - 1/2`, integrate and solve
+    for :math:`\theta_\tau^{(0)} + \theta_t^{(1)}` [thesis eq. 4.30-4.35]."""
+    rate, V1 = sp.symbols("R V1")
+    q, _ = _generic("q", 2)
+    N1 = s**2 * (1 - s) ** 2 * q
+    u = _H_GEN * sp.sin(theta)
+    T0 = leading_order_tension()
+    Fg = weight_density()
+    W = sp.diff(T0 * sp.diff(u, s), s) - sp.diff(N1, s, 2) + theta1 * sp.cos(theta) * Fg
+    u_s = sp.diff(u, s)
+    rhs = ((c + 1) * W + (c - 3) * u_s * sp.cos(theta) + S_op(W)
+           + sp.cos(theta) * S_op(u_s) + sp.cos(theta) * P_op(u))
+    lhs = V1 + (s - HALF) * rate
+    moment = _integral01(sp.expand((s - HALF) * (lhs - rhs)))
+    return sp.expand(sp.solve(moment, rate)[0])
+
+
+_PRINTED_I = {"uniform-material": (sp.Rational(1, 1920), sp.Rational(1, 384), sp.Rational(1, 384)),
+              "constant": (sp.Rational(1, 2520), sp.Rational(1, 560), sp.Rational(101, 50400))}
+
+
+def _register_integrals(stiffness):
+    """Register I1, I2, I3 of one stiffness profile [thesis eq. 4.33-4.35, values after
+    4.36 (uniform-material) and 4.37 (constant)]."""
+    for i, eq in enumerate(("4.33", "4.34", "4.35")):
+        @formula(eq, f"I{i + 1}, {stiffness}",
+                 printed=lambda st=stiffness, i=i: _PRINTED_I[st][i], samples=[{}],
+                 implementation=lambda p, st=stiffness, i=i: float(sed.shape_integrals(st)[i]))
+        def shape_integral(st=stiffness, i=i):
+            """I_i of the shape h of (4.29) or (4.37) by its definition (4.33)-(4.35)."""
+            return _integrals(_shape(st))[i]
+
+
+_register_integrals("uniform-material")
+_register_integrals("constant")
+
+
+def _A(stiffness):
+    return sp.expand(_rotation_A(*_integrals(_shape(stiffness))))
+
+
+@formula("4.36", "rotation coefficient A, uniform-material (text after 4.36)",
+         printed=lambda: A_PRINTED["uniform-material"],
+         samples=[{"c": "9"}, {"c": "23/2"}],
+         implementation=lambda p: sed.rotation_coefficient(_eps(p["c"]), "uniform-material"))
+def rotation_coefficient_uniform_material():
+    r""":math:`A = 12((c-1)I_1 + (c-5)I_2 + I_3)` with the shape (4.29) [thesis eq. 4.32, 4.36]."""
+    return _A("uniform-material")
+
+
+@formula("4.37", "rotation coefficient A, constant B (text after 4.37)",
+         printed=lambda: A_PRINTED["constant"],
+         samples=[{"c": "9"}, {"c": "23/2"}],
+         implementation=lambda p: sed.rotation_coefficient(_eps(p["c"]), "constant"))
+def rotation_coefficient_constant():
+    r""":math:`A = 12((c-1)I_1 + (c-5)I_2 + I_3)` with the shape (4.37) [thesis eq. 4.32, 4.37]."""
+    return _A("constant")
+
+
+def _epsilon_bound(stiffness):
+    r""":math:`\epsilon_0 = e^{-c_0/2}` with :math:`A(c_0) = 0`; :math:`A > 0` for
+    :math:`\epsilon < \epsilon_0` (A increases with c)."""
+    A_of_c = _A(stiffness)
+    if sp.diff(A_of_c, c) <= 0:
+        raise ArithmeticError("A does not increase with c")
+    (c0,) = sp.solve(A_of_c, c)
+    return sp.exp(-c0 / 2)
+
+
+@formula("4.36", "epsilon bound for A > 0, uniform-material", printed=lambda: sp.exp(
+    -sp.Rational(7, 4)), samples=[{}],
+         implementation=lambda p: sed.epsilon_threshold("uniform-material"))
+def epsilon_bound_uniform_material():
+    r""":math:`A > 0` for :math:`\epsilon < \exp(-7/4)` [thesis text after eq. 4.36]."""
+    return _epsilon_bound("uniform-material")
+
+
+@formula("4.36", "epsilon bound for A > 0, uniform-material, decimal", printed=lambda: "0.17",
+         samples=[{}], implementation=lambda p: sed.epsilon_threshold("uniform-material"))
+def epsilon_bound_uniform_material_decimal():
+    r""":math:`\exp(-7/4) \approx 0.17` [thesis text after eq. 4.36]."""
+    return _epsilon_bound("uniform-material")
+
+
+@formula("4.37", "epsilon bound for A > 0, constant B, decimal", printed=lambda: "0.19",
+         samples=[{}], implementation=lambda p: sed.epsilon_threshold("constant"))
+def epsilon_bound_constant_decimal():
+    r""":math:`A > 0` for :math:`\epsilon \lesssim 0.19` [thesis text after eq. 4.37]."""
+    return _epsilon_bound("constant")
+
+
+# ----------------------------------------------------------------------------------------
+# trajectories and clouds [thesis 4.3.2]; A > 0, and the formulas with theta0 in (0, pi/2)
+# ----------------------------------------------------------------------------------------
+_TRAJECTORY_SAMPLES = [_sample(t="3/2", theta0="2/5", beta=2, c=9),
+                       _sample(t="7", theta0="-11/10", beta="1/2", c="23/2")]
+
+
+def _trajectory_implementation(function, index=None):
+    """Call a theory.sedimentation trajectory function at a sample (uniform-material A)."""
+    def call(p):
+        out = function(p["t"], p["theta0"], p["beta"], _eps(p["c"]), "uniform-material")
+        return out if index is None else out[index]
+    return call
+
+
+@formula("4.38", "rotation rate theta_t on the single time t",
+         printed=lambda: A / (2 * beta) * sp.sin(2 * theta),
+         samples=[_sample(theta="7/10", beta=2, c=9), _sample(theta="-2", beta="1/3", c="23/2")],
+         implementation=lambda p: sed.rotation_rate(p["theta"], p["beta"], _eps(p["c"]),
+                                                    "uniform-material"))
+def rotation_rate():
+    r"""Start: (4.36), :math:`\theta_\tau = (A/2)\sin 2\theta` (the secular condition on
+    (4.31): :math:`\theta^{(1)} = \theta^{(1)}(\tau)`), with :math:`\tau = t/\beta`; the chain
+    rule gives :math:`\theta_t` [thesis eq. 4.36, 4.38]."""
+    tau = t / beta
+    return sp.diff(tau, t) * A / 2 * sp.sin(2 * theta)
+
+
+@sp.cacheit
+def _tan_theta():
+    r""":math:`q = \tan\theta` obeys :math:`q_t = (1 + q^2)\theta_t`, which (4.38) makes linear;
+    solved from :math:`q(0) = \tan\theta_0` [thesis eq. 4.38-4.39]."""
+    q = sp.Function("q")
+    rate = sp.simplify((1 + sp.tan(theta) ** 2) * rotation_rate())   # (A/beta) tan(theta)
+    linear = sp.simplify(rate / sp.tan(theta))
+    if linear.has(theta):
+        raise ArithmeticError("the equation for tan(theta) is not linear")
+    sol = sp.dsolve(sp.Eq(q(t).diff(t), linear * q(t)), q(t), ics={q(0): sp.tan(theta0)})
+    return sol.rhs
+
+
+@formula("4.39", "orientation tan(theta(t))",
+         printed=lambda: sp.tan(theta0) * sp.exp(A * t / beta),
+         samples=_TRAJECTORY_SAMPLES,
+         implementation=lambda p: math.tan(_trajectory_implementation(sed.orientation)(p)))
+def orientation():
+    r"""Integrate (4.38) from :math:`\theta(0) = \theta_0` [thesis eq. 4.39]."""
+    return _tan_theta()
+
+
+def _velocity_along_path():
+    r"""(4.22) with :math:`\theta = \arctan(\tan\theta_0 e^{At/\beta})`
+    (:math:`|\theta| < \pi/2`)."""
+    return leading_order_velocity().subs(theta, sp.atan(_tan_theta())).applyfunc(sp.simplify)
+
+
+@formula("4.40", "horizontal velocity U_x(t)",
+         printed=lambda: (c - 3) * sp.tan(theta0) * sp.exp(A * t / beta)
+         / (1 + sp.tan(theta0) ** 2 * sp.exp(2 * A * t / beta)),
+         samples=_TRAJECTORY_SAMPLES,
+         implementation=_trajectory_implementation(sed.velocities, 0))
+def horizontal_velocity():
+    r"""Insert (4.39) in (4.22) [thesis eq. 4.40]."""
+    return _velocity_along_path()[0]
+
+
+@formula("4.41", "vertical velocity V_y(t)",
+         printed=lambda: -(c + 1) - (c - 3) / (1 + sp.tan(theta0) ** 2
+                                              * sp.exp(2 * A * t / beta)),
+         samples=_TRAJECTORY_SAMPLES,
+         implementation=_trajectory_implementation(sed.velocities, 1))
+def vertical_velocity():
+    r"""Insert (4.39) in (4.22) [thesis eq. 4.41]."""
+    return _velocity_along_path()[1]
+
+
+@formula("4.41", "terminal vertical velocity V_y(t -> oo) (text after 4.45)",
+         printed=lambda: -(c + 1), samples=[_sample(c=9), _sample(c="23/2")],
+         implementation=lambda p: sed.velocities(1e6, 0.3, 1.0, _eps(p["c"]),
+                                                 "uniform-material")[1])
+def terminal_vertical_velocity():
+    r"""The limit :math:`t \to \infty` of (4.41) (A > 0) [thesis text after eq. 4.45]."""
+    return sp.cancel(sp.limit(vertical_velocity(), t, sp.oo))   # tan(theta0) != 0
+
+
+@formula("4.41", "terminal vertical velocity at epsilon = 0.01, decimal", printed=lambda: "-10.21",
+         samples=[{}], implementation=lambda p: sed.velocities(1e6, 0.3, 1.0, 0.01,
+                                                               "uniform-material")[1])
+def terminal_vertical_velocity_decimal():
+    r""":math:`-(c + 1)` at :math:`\epsilon = 0.01` [thesis text after eq. 4.45]."""
+    return terminal_vertical_velocity().subs(c, sp.log(1 / sp.Rational(1, 100) ** 2))
+
+
+def _time_integral(velocity, upper):
+    r""":math:`\int_0^{upper} v\,dt'` by the substitution :math:`w = \tan\theta_0 e^{At'/\beta}`
+    (:math:`dt' = \beta\,dw/(A w)`), for :math:`0 < \theta_0 < \pi/2`; the principal branch
+    :math:`\arctan\tan\theta_0 = \theta_0` holds there."""
+    w, T = sp.symbols("w T", positive=True)
+    integrand = velocity.subs(sp.tan(theta0), T).subs(sp.exp(A * t / beta), w / T)
+    integrand = sp.simplify(integrand.subs(t, beta / A * sp.log(w / T)) * beta / (A * w))
+    top = T * sp.exp(A * upper / beta) if upper is not sp.oo else sp.oo
+    return sp.integrate(integrand, (w, T, top)).subs(T, sp.tan(theta0)).subs(
+        sp.atan(sp.tan(theta0)), theta0)
+
+
+@formula("4.42", "trajectory X(t): tan(A X/(beta (c-3)) + theta0)",
+         printed=lambda: sp.tan(theta0) * sp.exp(A * t / beta),
+         samples=[_sample(t="3/2", theta0="2/5", beta=2, c=9),
+                  _sample(t="7", theta0="11/10", beta="1/2", c="23/2")],
+         implementation=lambda p: math.tan(
+             sed.trajectory(p["t"], p["theta0"], p["beta"], _eps(p["c"]), "uniform-material")[0]
+             * p["A"] / (p["beta"] * (p["c"] - 3)) + p["theta0"]))
+def trajectory_x():
+    r""":math:`X = \int_0^t U_x\,dt'` from (4.40); the printed relation's left side
+    [thesis eq. 4.42]."""
+    Xt = _time_integral(horizontal_velocity(), t)
+    return sp.simplify(sp.tan(A * Xt / (beta * (c - 3)) + theta0))
+
+
+@formula("4.43", "trajectory Y(t)",
+         printed=lambda: -(c + 1) * t - beta * (c - 3) / (2 * A) * sp.log(
+             (1 + sp.tan(theta0) ** 2) * sp.exp(2 * A * t / beta)
+             / (1 + sp.tan(theta0) ** 2 * sp.exp(2 * A * t / beta))),
+         samples=_TRAJECTORY_SAMPLES, simplify=False,
+         implementation=_trajectory_implementation(sed.trajectory, 1))
+def trajectory_y():
+    r""":math:`Y = \int_0^t V_y\,dt'` from (4.41) [thesis eq. 4.43]."""
+    tp = sp.Symbol("t_p", positive=True)
+    return sp.integrate(vertical_velocity().subs(t, tp), (tp, 0, t))
+
+
+@formula("4.44", "implicit path: left side with Y(X)",
+         printed=lambda: sp.tan(A * X / (beta * (c - 3)) + theta0) ** ((c + 1) / (c - 3))
+         * sp.sin(A * X / (beta * (c - 3)) + theta0),
+         samples=[_sample(X="1/2", theta0="2/5", beta=2, c=9),
+                  _sample(X="1/10", theta0="6/5", beta="1/2", c="23/2")],
+         simplify=False,
+         implementation=lambda p: (
+             math.tan(p["theta0"]) ** ((p["c"] + 1) / (p["c"] - 3)) * math.sin(p["theta0"])
+             * math.exp(-p["A"] * sed.trajectory_depth(p["X"], p["theta0"], p["beta"],
+                                                       _eps(p["c"]), "uniform-material")
+                        / (p["beta"] * (p["c"] - 3)))))
+def implicit_path():
+    r"""Along the path :math:`dY/dq = V_y/q_t` with :math:`q = \tan\theta`, :math:`q_t =
+    (A/\beta) q` (4.39) and :math:`V_y(q)` (4.41); :math:`\theta = AX/(\beta(c-3)) + \theta_0`
+    by (4.42). Returns :math:`\tan^\alpha\theta_0\sin\theta_0\, e^{-AY/(\beta(c-3))}`,
+    :math:`\alpha = (c+1)/(c-3)` [thesis eq. 4.44]."""
+    q = sp.Symbol("q", positive=True)
+    tau = sp.tan(theta0) * sp.exp(A * t / beta)
+    Vy_of_q = sp.simplify(vertical_velocity().subs(sp.exp(2 * A * t / beta),
+                                                   (q / sp.tan(theta0)) ** 2))
+    if Vy_of_q.has(t) or sp.simplify(_tan_theta() - tau) != 0:
+        raise ArithmeticError("V_y is not a function of tan(theta) alone")
+    q_t = q * sp.simplify(sp.diff(_tan_theta(), t) / _tan_theta())    # (A/beta) q, from (4.39)
+    qp = sp.Symbol("q_p", positive=True)
+    dY_dq = sp.apart(sp.cancel(Vy_of_q / q_t).subs(q, qp), qp)          # partial fractions
+    Yq = sp.integrate(dY_dq, (qp, sp.tan(theta0), q))
+    Y_of_X = Yq.subs(q, sp.tan(A * X / (beta * (c - 3)) + theta0))
+    alpha = (c + 1) / (c - 3)
+    return sp.tan(theta0) ** alpha * sp.sin(theta0) * sp.exp(-A * Y_of_X / (beta * (c - 3)))
+
+
+@formula("4.45", "terminal drift X(oo)",
+         printed=lambda: beta * (c - 3) / A * (sp.pi / 2 - theta0),
+         samples=[_sample(theta0="2/5", beta=2, c=9), _sample(theta0="11/10", beta="1/2",
+                                                               c="23/2")],
+         implementation=lambda p: sed.terminal_drift(p["beta"], p["theta0"], _eps(p["c"]),
+                                                     "uniform-material"))
+def terminal_drift():
+    r""":math:`X(\infty) = \int_0^\infty U_x\,dt` from (4.40), :math:`0 < \theta_0 < \pi/2`
+    [thesis eq. 4.45]."""
+    return sp.simplify(_time_integral(horizontal_velocity(), sp.oo))
+
+
+@formula("4.45", "maximum drift, theta0 -> 0+ (text after 4.45)",
+         printed=lambda: sp.pi * beta * (c - 3) / (2 * A))
+def maximum_drift():
+    r"""The limit :math:`\theta_0 \to 0^+` of (4.45) [thesis text after eq. 4.45]."""
+    return sp.limit(terminal_drift(), theta0, 0, "+")
+
+
+def _cloud_moment(power):
+    r""":math:`\int_0^{\pi/2} X(\infty)^n \rho(\theta_0)\,d\theta_0` with
+    :math:`\rho = \sin\theta_0`."""
+    rho = sp.sin(theta0)
+    if sp.integrate(rho, (theta0, 0, sp.pi / 2)) != 1:
+        raise ArithmeticError("the orientation density is not normalized")
+    return sp.integrate(terminal_drift() ** power * rho, (theta0, 0, sp.pi / 2))
+
+
+_CLOUD_SAMPLES = [_sample(beta=2, c=9), _sample(beta="1/2", c="23/2")]
+
+
+@formula("sec. 4.3.2", "cloud: mean drift",
+         printed=lambda: (sp.pi - 2) * beta * (c - 3) / (2 * A), samples=_CLOUD_SAMPLES,
+         implementation=lambda p: sed.cloud_drift_mean(p["beta"], _eps(p["c"]),
+                                                       "uniform-material"))
+def cloud_mean():
+    r"""Mean of (4.45) over orientations with density :math:`\sin\theta_0` on
+    :math:`[0, \pi/2]` [thesis section 4.3.2]."""
+    return sp.simplify(_cloud_moment(1))
+
+
+@formula("sec. 4.3.2", "cloud: variance of the drift",
+         printed=lambda: (sp.pi - 3) * beta**2 * (c - 3) ** 2 / A**2, samples=_CLOUD_SAMPLES,
+         implementation=lambda p: sed.cloud_drift_variance(p["beta"], _eps(p["c"]),
+                                                           "uniform-material"))
+def cloud_variance():
+    r"""Second moment minus the squared mean [thesis section 4.3.2]."""
+    return sp.simplify(_cloud_moment(2) - _cloud_moment(1) ** 2)
+
+
+# ----------------------------------------------------------------------------------------
+# base state of the vertical filament [thesis 4.4.1, eq. 4.47-4.49]
+# ----------------------------------------------------------------------------------------
+@sp.cacheit
+def _base_state():
+    r"""(4.47) with (4.48): :math:`U = 2(c-1) g + 2S[g]`, :math:`g = T_s - F_g`,
+    :math:`\int g = -\int F_g` (T vanishes at both ends)."""
+    return _solve_tangential(-_integral01(weight_density()))
+
+
+@formula("4.47", "base-state speed U", printed=lambda: 2 * (c - 1),
+         samples=[{"c": "9"}, {"c": "23/2"}],
+         implementation=lambda p: sed.base_state_speed(_eps(p["c"])))
+def base_state_speed():
+    r"""Legendre projection of (4.47) [thesis eq. 4.47-4.48, text after]."""
+    return _base_state()[0]
+
+
+@formula("4.47", "base state T_s - F_g (text after 4.48)", printed=lambda: sp.Integer(1))
+def base_state_balance():
+    r"""Legendre projection of (4.47) [thesis text after eq. 4.48]."""
+    return _base_state()[1]
+
+
+@formula("4.49", "base-state tension T_0", printed=lambda: s * (1 - s) * (1 - 2 * s),
+         samples=[{"s": "3/10"}, {"s": "4/5"}],
+         implementation=lambda p: sed.base_state_tension(p["s"]))
+def base_state_tension():
+    r"""Integrate :math:`T_s = 1 + F_g` from :math:`T(0) = 0`; :math:`T(1) = 0` follows
+    [thesis eq. 4.48-4.49]."""
+    T = sp.integrate((base_state_balance() + weight_density()).subs(s, _sp), (_sp, 0, s))
+    if sp.simplify(T.subs(s, 1)) != 0:
+        raise ArithmeticError("the base tension does not vanish at the leading end")
+    return sp.factor(T)
+
+
+# ----------------------------------------------------------------------------------------
+# linear perturbations of the base state [thesis eq. 4.50-4.53]
+# ----------------------------------------------------------------------------------------
+_U_GEN, _ = _generic("v", 5)                      # a generic perturbation u(s)
+_B_GEN, _ = _generic("b", 2)                      # a generic stiffness B(s)
+_Q_GEN, _ = _generic("r", 2)
+_T1_GEN = s * (1 - s) * _Q_GEN                    # a generic T_1 with T_1(0) = T_1(1) = 0
+X_HAT = sp.Matrix([1, 0])
+
+
+@sp.cacheit
+def _linearized_velocity():
+    r"""O(:math:`\varepsilon`) part of :math:`-\Lambda[f] - K[f]` (1.11)-(1.12), (4.46) for
+    :math:`\boldsymbol x = -(s - 1/2)\hat{\boldsymbol y} + \varepsilon u\hat{\boldsymbol x}`
+    (4.50; the translation does not enter), :math:`T = T_0 + \varepsilon T_1` (4.51).
+
+    In (1.12) :math:`|\boldsymbol r|^2 = (s - s')^2(1 + \varepsilon^2 \Delta u^2)`, so to this
+    order :math:`|\boldsymbol r| = |s - s'|` and :math:`\hat{\boldsymbol r} =
+    \pm\boldsymbol r/(s - s')`, :math:`\boldsymbol r/(s - s') = \varepsilon\Delta u\,
+    \hat{\boldsymbol x} - \hat{\boldsymbol y}` (a polynomial); the integrand is
+    :math:`\pm J/(s - s')` for :math:`s' \lessgtr s`, with a polynomial numerator divisible
+    by :math:`s - s'`."""
+    eps = sp.Symbol("varepsilon")
+    x = sp.Matrix([eps * _U_GEN, -(s - HALF)])
+    T = base_state_tension() + eps * _T1_GEN
+    x_s = x.diff(s)
+    f = (-weight_density() * Y_HAT - (T * x_s).diff(s)
+         + beta * (_B_GEN * x.diff(s, 2)).diff(s, 2))                          # (4.46)
+    local = ((c + 1) * sp.eye(2) + (c - 3) * x_s * x_s.T) * f                 # (1.11)
+    r_over = sp.Matrix([eps * _divided_difference(_U_GEN), -1])               # r / (s - s')
+    J = (sp.eye(2) + r_over * r_over.T) * f.subs(s, _sp) - (sp.eye(2) + x_s * x_s.T) * f
+    J1 = J.diff(eps).subs(eps, 0).applyfunc(lambda e: _exact_quotient(e, s - _sp))
+    nonlocal_ = J1.applyfunc(lambda e: _poly_integral(e, _sp, 0, s) - _poly_integral(e, _sp, s, 1))
+    return (-local.diff(eps).subs(eps, 0) - nonlocal_).applyfunc(sp.expand)
+
+
+@formula("4.52", "vertical balance at O(varepsilon), y . (Lambda + K)[f]",
+         printed=lambda: 2 * (c - 1) * sp.diff(_T1_GEN, s) + 2 * S_op(_T1_GEN),
+         samples=[{"s": "3/10", "c": "9", "r0": "1", "r1": "-2", "r2": "1/3"},
+                  {"s": "4/5", "c": "23/2", "r0": "-1/2", "r1": "0", "r2": "2"}],
+         simplify=False,  # an erratum: simplify cannot succeed
+         note="S[T_1] for S[T_1'] (the operator acts on the force T_1', as in 4.47); the "
+              "conclusion T_1 = 0 is unaffected")
+def vertical_balance():
+    r"""The :math:`\hat{\boldsymbol y}` component of (4.8) at O(:math:`\varepsilon`): no
+    vertical perturbation velocity, so :math:`0 = \hat{\boldsymbol y}\cdot(\Lambda + K)[f]`
+    (the sign convention of 4.47) [thesis eq. 4.52]."""
+    return -_linearized_velocity()[1]
+
+
+@formula("4.52", "tension perturbation T_1 (text after 4.52)", printed=lambda: sp.Integer(0))
+def tension_perturbation():
+    r"""The derived balance (4.52) must vanish for every :math:`s`; for the generic
+    :math:`T_1 = s(1-s)(r_0 + r_1 s + r_2 s^2)` only :math:`T_1 = 0` does
+    [thesis text after 4.52]."""
+    coefficients = _generic("r", 2)[1]
+    solution = _solve_identity(vertical_balance(), [], coefficients)
+    return sp.expand(_T1_GEN.subs(solution))
+
+
+@formula("4.53", "perturbation dynamics u_t",
+         printed=lambda: (c + 1) * (sp.diff(s * (1 - s) * (1 - 2 * s) * sp.diff(_U_GEN, s), s)
+                                    - beta * sp.diff(_B_GEN * sp.diff(_U_GEN, s, 2), s, 2))
+         + (c - 3) * sp.diff(_U_GEN, s)
+         + S_op(sp.diff(s * (1 - s) * (1 - 2 * s) * sp.diff(_U_GEN, s), s)
+                - beta * sp.diff(_B_GEN * sp.diff(_U_GEN, s, 2), s, 2) + sp.diff(_U_GEN, s))
+         + P_op(_U_GEN))
+def perturbation_dynamics():
+    r"""The :math:`\hat{\boldsymbol x}` component of (4.8) at O(:math:`\varepsilon`),
+    :math:`u_t`, for generic polynomials :math:`u`, :math:`B` and :math:`T_1`
+    [thesis eq. 4.53]."""
+    return _linearized_velocity()[0]
+
+
+# ----------------------------------------------------------------------------------------
+# Fourier coupling coefficients on a half filament [thesis eq. 4.56-4.61]
+# ----------------------------------------------------------------------------------------
+HALVES = {"trailing": (0, HALF), "leading": (HALF, 1)}
+
+
+def _operator_symbol(operator, q):
+    r"""p(s) with operator[e^{iqs}] = p(s) e^{iqs}: the tension term :math:`(T_0 u_s)_s` or the
+    bending term :math:`(B u_{ss})_{ss}` [thesis eq. 4.57]."""
+    u = sp.exp(sp.I * q * s)
+    if operator == "tension":
+        applied = sp.diff(base_state_tension() * sp.diff(u, s), s)
+    else:
+        applied = sp.diff(_stiffness(operator) * sp.diff(u, s, 2), s, 2)
+    return sp.expand(applied / u)
+
+
+_D = sp.Symbol("d", integer=True, nonzero=True)     # m - k for the off-diagonal terms
+
+
+@functools.cache
+def _oscillatory_moment(n, half):
+    r""":math:`2\int_{half} s^n e^{4\pi i d s}\,ds` for an integer :math:`d \ne 0`
+    (:math:`e^{2\pi i d} = 1`)."""
+    return 2 * sp.integrate(s**n * sp.exp(4 * sp.pi * sp.I * _D * s), (s, *HALVES[half]))
+
+
+@functools.cache
+def _coupling(operator, half, diagonal):
+    r"""Coefficient of :math:`e^{4\pi iks}` in the half-interval series (4.56) of operator
+    :math:`[e^{4\pi ims}]`: :math:`2\int_{half} p_m(s)\, e^{4\pi i(m-k)s}\,ds`; on the
+    diagonal a polynomial integral, off it integrated with :math:`d = m - k`
+    [thesis eq. 4.56-4.58]."""
+    p = _operator_symbol(operator, 4 * sp.pi * m_int)
+    if diagonal:
+        return sp.expand(2 * _poly_integral(p.subs(m_int, k_int), s, *HALVES[half]))
+    value = _apply_linear(lambda n: _oscillatory_moment(n, half), p)
+    return sp.factor(value.subs(_D, m_int - k_int))
+
+
+_COUPLING_SAMPLES = [{"k": "2", "m": "5"}, {"k": "-3", "m": "1"}]
+
+
+@formula("4.58", "tension coupling a_kk (diagonal, trailing half)",
+         printed=lambda: -(sp.pi * k_int) ** 2, samples=[{"k": "3"}, {"k": "-2"}],
+         implementation=lambda p: sed.tension_coupling(p["k"], p["k"], "trailing"))
+def tension_coupling_diagonal():
+    r"""Diagonal of (4.57) for :math:`T_0 = s(1-s)(1-2s)` (4.49) [thesis eq. 4.58]."""
+    return _coupling("tension", "trailing", diagonal=True)
+
+
+@formula("4.58", "tension coupling a_km, m != k (trailing half)",
+         printed=lambda: 3 * k_int * m_int * (-sp.I + (m_int - k_int) * sp.pi)
+         / (sp.pi * (m_int - k_int) ** 3),
+         samples=_COUPLING_SAMPLES,
+         implementation=lambda p: sed.tension_coupling(p["k"], p["m"], "trailing"))
+def tension_coupling_off_diagonal():
+    r"""Off-diagonal of (4.57) for :math:`T_0` (4.49) [thesis eq. 4.58]."""
+    return _coupling("tension", "trailing", diagonal=False)
+
+
+@formula("4.59", "bending coupling, B = 1: (b_kk, b_km for m != k)",
+         printed=lambda: ((4 * sp.pi * k_int) ** 4, sp.Integer(0)),
+         samples=_COUPLING_SAMPLES,
+         implementation=lambda p: (sed.bending_coupling(p["k"], p["k"], "trailing", "constant"),
+                                   sed.bending_coupling(p["k"], p["m"], "trailing", "constant")))
+def bending_coupling_constant():
+    r""":math:`(B u_{ss})_{ss} = u_{ssss}` in (4.57) [thesis eq. 4.59]."""
+    return (_coupling("constant", "trailing", diagonal=True),
+            _coupling("constant", "trailing", diagonal=False))
+
+
+@formula("4.60", "bending coupling b_kk, B = r^4 (diagonal, trailing half)",
+         printed=lambda: 8 * ((4 * sp.pi * k_int) ** 4 / 15 - 2 * sp.pi * sp.I * k_int),
+         samples=[{"k": "1"}, {"k": "-3"}],
+         implementation=lambda p: sed.bending_coupling(p["k"], p["k"], "trailing",
+                                                       "uniform-material"),
+         simplify=False,  # an erratum: simplify cannot succeed
+         note="imaginary part -16 pi i k = -4i(4 pi k) should be -4i(4 pi k)^3 (from 2 B_s u_sss, "
+              "2 int_0^1/2 B_s ds = 2): an exponent slip")
+def bending_coupling_diagonal():
+    r"""Diagonal of (4.57) for :math:`B = 16 s^2(1-s)^2`: :math:`(Bu_{ss})_{ss} = Bu_{ssss}
+    + 2B_su_{sss} + B_{ss}u_{ss}` [thesis eq. 4.60]."""
+    return _coupling("uniform-material", "trailing", diagonal=True)
+
+
+@formula("4.61", "bending coupling C(k, m) = -b_km, B = r^4 (trailing half)",
+         printed=lambda: 128 * (m_int**4 * (3 + 3 * sp.I * (m_int - k_int) * sp.pi
+                                            + sp.I * (m_int - k_int) ** 3 * sp.pi**3)
+                                / (m_int - k_int) ** 4
+                                - 3 * m_int**2 * (m_int + k_int) * (1 + sp.I * (m_int - k_int)
+                                                                    * sp.pi)
+                                / (m_int - k_int) ** 3),
+         samples=_COUPLING_SAMPLES,
+         implementation=lambda p: -sed.bending_coupling(p["k"], p["m"], "trailing",
+                                                        "uniform-material"))
+def bending_coupling_off_diagonal():
+    r"""Off-diagonal of (4.57) for :math:`B = r^4`; (4.60) writes it as :math:`-C(k, m)`
+    [thesis eq. 4.60-4.61]."""
+    return -_coupling("uniform-material", "trailing", diagonal=False)
+
+
+# ----------------------------------------------------------------------------------------
+# the evolution equation and the growth rates [thesis eq. 4.62-4.67, appendix D]
+# ----------------------------------------------------------------------------------------
+@functools.cache
+def _mean_symbol_S(half):
+    r"""Large-wavenumber symbol of :math:`S_I` at :math:`q = 4\pi k` (D.8, D.10) with
+    :math:`\ln((s - a)(b - s))` replaced by its mean over the half :math:`(a, b)` (D.19):
+    both logarithms average to :math:`\frac{1}{w}\int_0^w \ln x\,dx`, :math:`w = b - a`."""
+    lower, upper = HALVES[half]
+    mean = 2 * _mean_log(upper - lower)
+    return -2 * sp.EulerGamma - 2 * sp.log(4 * sp.pi * k) - mean
+
+
+@functools.cache
+def _mean_log(width):
+    x = sp.Symbol("x", positive=True)
+    return sp.expand_log(sp.integrate(sp.log(x), (x, 0, width)) / width, force=True)
+
+
+def _fourier_rhs(half):
+    r"""Right side of (4.53) on :math:`e^{4\pi iks}`: :math:`(T_0u_s)_s \to a_k`,
+    :math:`(Bu_{ss})_{ss} \to b_k`, :math:`u_s \to 4\pi ik\hat u_k`, :math:`S \to` the mean
+    symbol and :math:`P[u] \approx 2u_s` (D.9, D.11)."""
+    lam = _mean_symbol_S(half)
+    u_s = 4 * sp.pi * sp.I * k * uhat_k
+    elastic = a_k - beta * b_k
+    return (c + 1) * elastic + (c - 3) * u_s + lam * (elastic + u_s) + 2 * u_s
+
+
+@formula("4.62", "Fourier evolution equation uhat_k'(t)",
+         printed=lambda: (c + 1) * (a_k - beta * b_k) + (c - 1) * 4 * sp.pi * sp.I * k * uhat_k
+         - 2 * sp.log(2 * sp.pi * k * sp.exp(-(1 - sp.EulerGamma)))
+         * (a_k - beta * b_k + 4 * sp.pi * sp.I * k * uhat_k),
+         samples=[{"c": "9", "beta": "1/1000", "k": "3", "a_k": "2", "b_k": "-1/3",
+                   "uhat_k": "5/7"},
+                  {"c": "23/2", "beta": "1/30", "k": "17/2", "a_k": "-3", "b_k": "1/9",
+                   "uhat_k": "-2"}])
+def fourier_evolution():
+    r"""Start: (4.53) with the large-wavenumber symbols of appendix D (D.8-D.11, D.19)
+    [thesis eq. 4.53-4.57, 4.62]."""
+    return sp.expand(_fourier_rhs("trailing"))
+
+
+def _diagonal_coefficients(half, stiffness):
+    """(a_kk, b_kk) at the wavenumber k (the diagonal integrals are polynomials in k)."""
+    a = _coupling("tension", half, diagonal=True).subs(k_int, k)
+    b = _coupling(stiffness, half, diagonal=True).subs(k_int, k)
+    return a, b
+
+
+@sp.cacheit
+def _growth_rate(half, stiffness):
+    r""":math:`\sigma(k)`: (4.62) on one mode, couplings dropped (4.63), with the half's own
+    mean symbol; returns (sigma, tension log factor, wave log factor)."""
+    a, b = _diagonal_coefficients(half, stiffness)
+    rhs = _fourier_rhs(half).subs({a_k: a * uhat_k, b_k: b * uhat_k})
+    sigma = sp.expand(rhs / uhat_k)
+    lam = _mean_symbol_S(half)
+    return sigma, c + 1 + lam, c - 1 + lam
+
+
+def _approximate(half, stiffness):
+    r"""The thesis's approximate forms: both log factors :math:`c + 1 + \bar\Lambda` and
+    :math:`c - 1 + \bar\Lambda` replaced by :math:`c - \ln k^2 = \ln(1/(\epsilon^2k^2))`,
+    dropping their O(1) constants."""
+    sigma, log_tension, log_wave = _growth_rate(half, stiffness)
+    L = sp.Symbol("L")
+    for factor in (log_tension, log_wave):
+        dropped = sp.expand(sp.expand_log(factor - (c - 2 * sp.log(k)), force=True))
+        if dropped.has(k) or dropped.has(c):
+            raise ArithmeticError("the dropped part depends on k or c")
+    a, b = _diagonal_coefficients(half, stiffness)
+    approx = L * (a - beta * b) + 4 * sp.pi * sp.I * k * L
+    # the full rate has exactly this structure with the two log factors:
+    full = log_tension * (a - beta * b) + 4 * sp.pi * sp.I * k * log_wave
+    if sp.expand(full - sigma) != 0:
+        raise ArithmeticError("the growth rate does not have the expected structure")
+    return sp.expand(approx.subs(L, sp.log(1 / (epsilon**2 * k**2))))
+
+
+_SIGMA_SAMPLES = [{"k": "3", "beta": "1/1000", "c": "9"}, {"k": "8", "beta": "1/5000",
+                                                             "c": "23/2"}]
+_SIGMA_APPROX_SAMPLES = [{"k": "3", "beta": "1/1000", "epsilon": "1/100"},
+                         {"k": "8", "beta": "1/5000", "epsilon": "1/300"}]
+
+
+def _sigma_implementation(half, stiffness, form):
+    def call(p):
+        eps = p["epsilon"] if "epsilon" in p else _eps(p["c"])
+        return sed.growth_rate(p["k"], p["beta"], eps, half=half, stiffness=stiffness, form=form)
+    return call
+
+
+@formula("4.64", "growth rate sigma(k), trailing half, B = 1 (full)",
+         printed=lambda: (c - sp.log(4 * (sp.pi * k) ** 2 * sp.exp(2 * sp.EulerGamma - 3)))
+         * (-sp.pi**2 * k**2 - beta * (4 * sp.pi * k) ** 4)
+         + 4 * sp.pi * sp.I * k * (c - sp.log(4 * sp.pi**2 * k**2 * sp.exp(2 * sp.EulerGamma - 1))),
+         samples=_SIGMA_SAMPLES,
+         implementation=_sigma_implementation("trailing", "constant", "full"))
+def growth_rate_trailing_constant():
+    r"""(4.62) on one mode with (4.58)-(4.59) [thesis eq. 4.63-4.64, first line]."""
+    return _growth_rate("trailing", "constant")[0]
+
+
+@formula("4.64", "growth rate sigma(k), trailing half, B = 1 (approximate)",
+         printed=lambda: -sp.log(1 / (epsilon**2 * k**2))
+         * (sp.pi**2 * k**2 + beta * (4 * sp.pi * k) ** 4 - 4 * sp.pi * sp.I * k),
+         samples=_SIGMA_APPROX_SAMPLES,
+         implementation=_sigma_implementation("trailing", "constant", "approximate"))
+def growth_rate_trailing_constant_approximate():
+    r"""The first line of (4.64) with its O(1) log constants dropped [thesis eq. 4.64]."""
+    return _approximate("trailing", "constant")
+
+
+@formula("4.64", "wave speed on the trailing half, B = 1 (text after 4.65)",
+         printed=lambda: sp.log(1 / (epsilon**2 * k**2)))
+def wave_speed():
+    r"""Phase speed toward :math:`s = 0` (against gravity) of :math:`e^{\sigma t + 4\pi iks}`:
+    :math:`\operatorname{Im}\sigma/(4\pi k)`, approximate (4.64) [thesis text after 4.65]."""
+    return sp.simplify(sp.im(growth_rate_trailing_constant_approximate()) / (4 * sp.pi * k))
+
+
+_NOTE_465 = ("the wave term +16 pi i k beta in the tension bracket should be "
+             "+4i(4 pi k)^3 beta: it carries the exponent slip of (4.60)")
+
+
+@formula("4.65", "growth rate sigma(k), trailing half, B = r^4 (full)",
+         printed=lambda: (c - sp.log(4 * sp.pi**2 * k**2 * sp.exp(2 * sp.EulerGamma - 3)))
+         * (-sp.pi**2 * k**2 - 8 * (4 * sp.pi * k) ** 4 / 15 * beta + 16 * sp.pi * sp.I * k * beta)
+         + 4 * sp.pi * sp.I * k * (c - sp.log(4 * sp.pi**2 * k**2 * sp.exp(2 * sp.EulerGamma - 1))),
+         samples=_SIGMA_SAMPLES,
+         implementation=_sigma_implementation("trailing", "uniform-material", "full"),
+         simplify=False,  # an erratum: simplify cannot succeed
+         note=_NOTE_465)
+def growth_rate_trailing_uniform_material():
+    r"""(4.62) on one mode with (4.58) and the derived diagonal of (4.60)
+    [thesis eq. 4.63, 4.65, first line]."""
+    return _growth_rate("trailing", "uniform-material")[0]
+
+
+@formula("4.65", "growth rate sigma(k), trailing half, B = r^4 (approximate)",
+         printed=lambda: -sp.log(1 / (epsilon**2 * k**2))
+         * (sp.pi**2 * k**2 + sp.Rational(8, 15) * beta * (4 * sp.pi * k) ** 4
+            - 4 * sp.pi * sp.I * k * (1 + 4 * beta)),
+         samples=_SIGMA_APPROX_SAMPLES,
+         implementation=_sigma_implementation("trailing", "uniform-material", "approximate"),
+         simplify=False,  # an erratum: simplify cannot succeed
+         note="wave term 4 pi i k (1 + 4 beta) should be 4 pi i k (1 + 4 beta (4 pi k)^2): "
+              "the exponent slip of (4.60)")
+def growth_rate_trailing_uniform_material_approximate():
+    r"""The first line of (4.65), corrected, with its O(1) log constants dropped
+    [thesis eq. 4.65, second line]."""
+    return _approximate("trailing", "uniform-material")
+
+
+@formula("4.66", "growth rate sigma(k), leading half, B = 1 (approximate)",
+         printed=lambda: sp.log(1 / (epsilon**2 * k**2))
+         * (sp.pi**2 * k**2 - beta * (4 * sp.pi * k) ** 4 + 4 * sp.pi * sp.I * k),
+         samples=_SIGMA_APPROX_SAMPLES,
+         implementation=_sigma_implementation("leading", "constant", "approximate"))
+def growth_rate_leading_constant():
+    r"""(4.62) on the leading half :math:`(1/2, 1)` (couplings over that half, symbol D.10)
+    [thesis eq. 4.66]."""
+    return _approximate("leading", "constant")
+
+
+@formula("4.67", "growth rate sigma(k), leading half, B = r^4 (approximate)",
+         printed=lambda: sp.log(1 / (epsilon**2 * k**2))
+         * (sp.pi**2 * k**2 - sp.Rational(8, 15) * beta * (4 * sp.pi * k) ** 4
+            + 4 * sp.pi * sp.I * k * (1 - 4 * beta)),
+         samples=_SIGMA_APPROX_SAMPLES,
+         implementation=_sigma_implementation("leading", "uniform-material", "approximate"),
+         simplify=False,  # an erratum: simplify cannot succeed
+         note="wave term 4 pi i k (1 - 4 beta) should be 4 pi i k (1 - 4 beta (4 pi k)^2): "
+              "the exponent slip of (4.60), on the leading half")
+def growth_rate_leading_uniform_material():
+    r"""(4.62) on the leading half with :math:`B = r^4` [thesis eq. 4.67]."""
+    return _approximate("leading", "uniform-material")
+
+
+def _leading_bracket():
+    r""":math:`\operatorname{Re}\sigma / \ln(1/(\epsilon^2k^2))` of (4.67) (derived), the
+    bracket whose sign decides stability while the log factor is positive."""
+    L = sp.log(1 / (epsilon**2 * k**2))
+    return sp.simplify(sp.re(growth_rate_leading_uniform_material()) / L)
+
+
+@formula("4.67", "critical wavenumber k* (text after 4.67)",
+         printed=lambda: sp.sqrt(15) / (16 * sp.pi * sp.sqrt(8 * beta)),
+         samples=[{"beta": "1/1000"}, {"beta": "1/50000"}],
+         implementation=lambda p: sed.critical_wavenumber(p["beta"], "uniform-material"))
+def critical_wavenumber():
+    r"""Positive root of the bracket of (4.67): :math:`\operatorname{Re}\sigma(k^*) = 0`
+    [thesis text after eq. 4.67]."""
+    roots = sp.solve(_leading_bracket(), k)
+    (root,) = [r for r in roots if r.is_positive]
+    return root
+
+
+@formula("4.67", "most unstable wavenumber k_m (text after 4.67)",
+         printed=lambda: sp.sqrt(15 / beta) / (64 * sp.pi),
+         samples=[{"beta": "1/1000"}, {"beta": "1/50000"}],
+         implementation=lambda p: sed.most_unstable_wavenumber(p["beta"], "uniform-material"))
+def most_unstable_wavenumber():
+    r"""Maximum of the bracket of (4.67) over :math:`k > 0` (the log's k-dependence
+    neglected, as in the thesis) [thesis text after eq. 4.67]."""
+    roots = sp.solve(sp.diff(_leading_bracket(), k), k)
+    (root,) = [r for r in roots if r.is_positive]
+    if sp.diff(_leading_bracket(), k, 2).subs(k, root).is_negative is not True:
+        raise ArithmeticError("k_m is not a maximum")
+    return root
+
+
+@formula("4.67", "critical beta* for k* = 1/2 (text after 4.67)",
+         printed=lambda: sp.Rational(15, 8) / (8 * sp.pi) ** 2, samples=[{}],
+         implementation=lambda p: sed.critical_beta("uniform-material"))
+def critical_beta():
+    r""":math:`k^*(\beta^*) = 1/2`: one buckling wavelength [thesis text after eq. 4.67]."""
+    (root,) = sp.solve(critical_wavenumber() - HALF, beta)
+    return root
+
+
+@formula("4.67", "critical beta*, decimal", printed=lambda: "0.0030", samples=[{}],
+         implementation=lambda p: sed.critical_beta("uniform-material"))
+def critical_beta_decimal():
+    r""":math:`\beta^* \approx 0.0030` [thesis text after eq. 4.67 and section 4.5]."""
+    return critical_beta()
