@@ -31,11 +31,14 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
+from numpy.typing import ArrayLike
 
-from solvers.filament.errors import SolverError
+from solvers.errors import SolverError
 from theory.parameters import require_finite, require_integer, require_positive
 
 __all__ = ["LangevinResult", "drift_flow", "simulate_cubic_langevin", "histogram_density"]
@@ -50,11 +53,26 @@ def _flow_constants(alpha: float, beta: float, t: float):
     return 1.0, 1.0, 2.0 * beta * t
 
 
-def drift_flow(a, t, m, gamma, omega):
+def drift_flow(a: ArrayLike, t: float, m: float, gamma: float,
+               omega: float) -> np.ndarray | float:
     r"""Exact flow :math:`\Phi_t(a)` of :math:`\dot a = m\gamma a - 2\omega a^3` (module docstring).
 
     Overflow-free for any finite ``a`` (for :math:`|a| > 1` it uses
     :math:`\mathrm{sign}(a) A / \sqrt{B/a^2 + C}`).
+
+    Parameters
+    ----------
+    a : array_like
+        Initial amplitudes (finite).
+    t : float
+        Flow time, >= 0.
+    m, gamma, omega : float
+        Drift coefficients (``m`` finite, ``gamma`` and ``omega`` > 0).
+
+    Returns
+    -------
+    numpy.ndarray or float
+        :math:`\Phi_t(a)`, the shape of ``a``.
     """
     a = require_finite("a", a)
     t = float(require_positive("t", t, allow_zero=True))
@@ -106,8 +124,11 @@ class LangevinResult:
                 "seed": self.seed, "scheme": self.scheme}
 
 
-def simulate_cubic_langevin(m, gamma, omega, sigma, *, dt, n_walkers, n_steps, burn_in=0,
-                            sample_every=1, a0=0.0, seed=None, rng=None) -> LangevinResult:
+def simulate_cubic_langevin(m: float, gamma: float, omega: float, sigma: float, *, dt: float,
+                            n_walkers: int, n_steps: int, burn_in: int = 0,
+                            sample_every: int = 1, a0: ArrayLike = 0.0,
+                            seed: int | np.random.SeedSequence | None = None,
+                            rng: np.random.Generator | None = None) -> LangevinResult:
     r"""Integrate :math:`da = (m\gamma a - 2\omega a^3)dt + \sqrt\sigma\,dW` for an ensemble.
 
     Parameters
@@ -127,6 +148,11 @@ def simulate_cubic_langevin(m, gamma, omega, sigma, *, dt, n_walkers, n_steps, b
     seed, rng
         Either a seed for ``numpy.random.default_rng`` or a ``Generator``: same seed, same
         numbers. (Default: a fresh unseeded generator.)
+
+    Returns
+    -------
+    LangevinResult
+        Samples, ensemble averages with standard errors, the resolution and the seed.
 
     Raises
     ------
@@ -194,14 +220,37 @@ def simulate_cubic_langevin(m, gamma, omega, sigma, *, dt, n_walkers, n_steps, b
                           burn_in=burn_in, sample_every=sample_every, seed=seed, wall_s=wall)
 
 
-def histogram_density(samples, bins=50, range=None):
+class Histogram(NamedTuple):
+    """A density histogram with standard errors (:func:`histogram_density`)."""
+
+    centers: np.ndarray
+    density: np.ndarray
+    stderr: np.ndarray
+    edges: np.ndarray
+
+
+def histogram_density(samples: ArrayLike, bins: int | Sequence[float] = 50,
+                      range: tuple[float, float] | None = None) -> Histogram:  # noqa: A002
     r"""Histogram samples into a density with counts-based standard errors.
 
     For :math:`n_i` of :math:`n` samples in bin :math:`i` of width :math:`w_i`:
     :math:`\hat\psi_i = n_i/(n w_i)`, :math:`\mathrm{se}_i = \sqrt{n_i(1 - n_i/n)}/(n w_i)`
     (binomial; assumes independent samples — space recorded samples by more than the
-    correlation time, or scale by the effective sample size). Returns
-    ``(centers, density, stderr, edges)``; samples outside ``range`` count in :math:`n`.
+    correlation time, or scale by the effective sample size).
+
+    Parameters
+    ----------
+    samples : array_like
+        Finite samples (at least one).
+    bins : int or sequence of float
+        Number of bins or their edges (as ``numpy.histogram``).
+    range : (float, float), optional
+        Histogram range; samples outside it count in :math:`n`.
+
+    Returns
+    -------
+    Histogram
+        ``(centers, density, stderr, edges)``.
     """
     x = require_finite("samples", samples).ravel()
     if x.size == 0:
@@ -211,4 +260,4 @@ def histogram_density(samples, bins=50, range=None):
     width = np.diff(edges)
     density = counts / (n * width)
     stderr = np.sqrt(counts * (1.0 - counts / n)) / (n * width)
-    return 0.5 * (edges[1:] + edges[:-1]), density, stderr, edges
+    return Histogram(0.5 * (edges[1:] + edges[:-1]), density, stderr, edges)

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.linalg import lapack
 
-from .errors import SolverError
+from ..errors import SolverError
 
 __all__ = ["BandedLU", "TridiagonalLU"]
 

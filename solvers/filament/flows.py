@@ -21,7 +21,15 @@ __all__ = ["Flow", "Shear", "PlanarExtension", "TaylorGreen", "CallableFlow", "m
 
 
 class Flow:
-    """Base class: a steady or unsteady imposed velocity field."""
+    """Base class: a steady or unsteady imposed velocity field.
+
+    ``rate`` is the flow's fastest strain or rotation rate (the largest magnitude of a
+    velocity-gradient entry) at unit strength: 1 for shear and extension, ``1/w`` for
+    Taylor-Green cells of size ``w``. The solver scales its default length penalty with
+    it (:func:`~solvers.filament.default_penalty`).
+    """
+
+    rate: float = 1.0
 
     def velocity(self, x: np.ndarray, t: float) -> np.ndarray:
         raise NotImplementedError
@@ -87,6 +95,10 @@ class TaylorGreen(Flow):
     def __post_init__(self):
         require_positive("w", self.w)
 
+    @property
+    def rate(self) -> float:  # type: ignore[override]
+        return 1.0 / self.w
+
     def velocity(self, x, t):
         X, Y = x[:, 0] / self.w, x[:, 1] / self.w
         u = np.zeros_like(x)
@@ -106,10 +118,17 @@ class TaylorGreen(Flow):
 
 @dataclass(frozen=True)
 class CallableFlow(Flow):
-    """Any user flow: ``velocity(x, t) -> (N, 3)`` and ``gradient(x, t) -> (N, 3, 3)``."""
+    """Any user flow: ``velocity(x, t) -> (N, 3)`` and ``gradient(x, t) -> (N, 3, 3)``;
+    ``rate``: its fastest strain or rotation rate at unit strength (see :class:`Flow`)."""
 
     velocity_function: Callable[[np.ndarray, float], np.ndarray]
     gradient_function: Callable[[np.ndarray, float], np.ndarray]
+    rate: float = 1.0
+
+    def __post_init__(self):
+        if not (callable(self.velocity_function) and callable(self.gradient_function)):
+            raise TypeError("velocity_function and gradient_function must be callable")
+        require_positive("rate", self.rate)
 
     def velocity(self, x, t):
         u = np.asarray(self.velocity_function(x, t), dtype=float)
@@ -127,8 +146,19 @@ class CallableFlow(Flow):
 FLOW_NAMES = ("shear", "extension", "compression", "taylor-green")
 
 
-def make_flow(flow) -> Flow | None:
-    """Turn a flow name (``"none"``, ``"shear"``, ...), ``None`` or a :class:`Flow` into a flow."""
+def make_flow(flow: Flow | str | None) -> Flow | None:
+    """Turn a flow name, ``None`` or a :class:`Flow` into a flow.
+
+    Parameters
+    ----------
+    flow : Flow, str or None
+        A flow, one of :data:`FLOW_NAMES` or ``"none"``, or ``None``.
+
+    Returns
+    -------
+    Flow or None
+        The flow (``None`` for no flow).
+    """
     if flow is None or isinstance(flow, Flow):
         return flow
     require_choice("flow", flow, (*FLOW_NAMES, "none"))

@@ -25,6 +25,7 @@ second order (see ``tests/solvers/test_grid.py``).
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from fractions import Fraction
 from functools import cache, cached_property
 
@@ -60,18 +61,32 @@ def _exact_weights(offsets: tuple[int, ...], order: int) -> tuple[float, ...]:
     return tuple(float(aug[r][n]) for r in range(n))
 
 
-def stencil_weights(offsets, order: int) -> np.ndarray:
+def stencil_weights(offsets: Sequence[int], order: int) -> np.ndarray:
     """Finite-difference weights (in units of ``h**-order``) on integer ``offsets``.
 
     Solves the moment (Vandermonde) conditions exactly in rational arithmetic, so the
     weights are exact.
+
+    Parameters
+    ----------
+    offsets : sequence of int
+        Stencil offsets in grid spacings (at least ``order + 1`` of them).
+    order : int
+        Derivative order.
+
+    Returns
+    -------
+    numpy.ndarray
+        One weight per offset.
     """
     return np.array(_exact_weights(tuple(int(o) for o in offsets), int(order)))
 
 
 # Offsets of the second-order stencils: centered in the interior, skewed near the ends.
-_CENTERED = {1: (-1, 0, 1), 2: (-1, 0, 1), 3: (-2, -1, 0, 1, 2), 4: (-2, -1, 0, 1, 2)}
-_SKEWED = {  # offsets used at node 0 and node 1 (mirrored at the other end)
+_CENTERED: dict[int, tuple[int, ...]] = {
+    1: (-1, 0, 1), 2: (-1, 0, 1), 3: (-2, -1, 0, 1, 2), 4: (-2, -1, 0, 1, 2)}
+# Offsets used at node 0 and node 1 (mirrored at the other end).
+_SKEWED: dict[int, list[tuple[int, ...]]] = {
     1: [(0, 1, 2)],
     2: [(0, 1, 2, 3)],
     3: [(0, 1, 2, 3, 4), (-1, 0, 1, 2, 3)],

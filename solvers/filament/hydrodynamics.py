@@ -32,14 +32,44 @@ __all__ = ["apply_local", "local_blocks", "NonlocalOperator"]
 
 
 def local_blocks(c: np.ndarray, tangent: np.ndarray) -> np.ndarray:
-    r"""Per-node 3x3 blocks :math:`(c+1) I + (c-3) t t^T`, shape ``(N, 3, 3)``."""
+    r"""Per-node 3x3 blocks of the local mobility :math:`\Lambda = (c+1) I + (c-3) t t^T`
+    [thesis eq. 1.10].
+
+    Parameters
+    ----------
+    c : numpy.ndarray
+        Local coefficient at the nodes, shape (N,).
+    tangent : numpy.ndarray
+        Tangent at the nodes, shape (N, 3).
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape (N, 3, 3).
+    """
     eye = np.eye(3)
     return ((c + 1.0)[:, None, None] * eye
             + (c - 3.0)[:, None, None] * tangent[:, :, None] * tangent[:, None, :])
 
 
 def apply_local(c: np.ndarray, tangent: np.ndarray, f: np.ndarray) -> np.ndarray:
-    r""":math:`\\Lambda[f]` at every node (``f`` of shape ``(N, 3)``)."""
+    r"""The local mobility applied to a force density, :math:`\Lambda[f] = (c+1) f +
+    (c-3)(t\cdot f)\, t` [thesis eq. 1.10], at every node.
+
+    Parameters
+    ----------
+    c : numpy.ndarray
+        Local coefficient at the nodes, shape (N,).
+    tangent : numpy.ndarray
+        Tangent at the nodes, shape (N, 3).
+    f : numpy.ndarray
+        Force density, shape (N, 3).
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape (N, 3).
+    """
     along = np.einsum("ij,ij->i", tangent, f)
     return (c + 1.0)[:, None] * f + ((c - 3.0) * along)[:, None] * tangent
 

@@ -21,7 +21,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from .errors import SolverError
+from ..errors import SolverError
 
 __all__ = ["gmres"]
 
@@ -30,15 +30,38 @@ def gmres(apply: Callable[[np.ndarray], np.ndarray],
           precondition: Callable[[np.ndarray], np.ndarray],
           rhs: np.ndarray, guess: np.ndarray, rtol: float, what: str,
           restart: int = 40, max_restarts: int = 10) -> np.ndarray:
-    """Return ``x`` with ``||M^-1 (rhs - apply(x))|| <= rtol * ||M^-1 rhs||``; raise
-    :class:`SolverError` naming ``what`` if that is not reached."""
+    """Solve ``apply(x) = rhs`` to ``||M^-1 (rhs - apply(x))|| <= rtol * ||M^-1 rhs||``.
+
+    Parameters
+    ----------
+    apply, precondition : callable
+        The operator ``A`` and the action of ``M^-1`` on vectors of the size of ``rhs``.
+    rhs, guess : numpy.ndarray
+        Right-hand side and starting vector.
+    rtol : float
+        Relative tolerance on the preconditioned residual.
+    what : str
+        Name of the solve, for the error message.
+    restart, max_restarts : int
+        Krylov space size between restarts and the number of restarts.
+
+    Returns
+    -------
+    numpy.ndarray
+        The solution ``x``.
+
+    Raises
+    ------
+    SolverError
+        Naming ``what``, on a non-finite residual or when the tolerance is not reached.
+    """
     scale = np.linalg.norm(precondition(rhs))
     if scale == 0.0:
         return np.zeros_like(rhs, dtype=float)       # the solution of A x = 0
     x = np.array(guess, dtype=float)
     target, floor_bound = rtol * scale, np.sqrt(rtol) * scale
     residual = precondition(rhs - apply(x))
-    beta, previous = np.linalg.norm(residual), np.inf
+    beta, previous = float(np.linalg.norm(residual)), np.inf
     for _ in range(max_restarts):
         if not np.isfinite(beta):
             raise SolverError(f"non-finite residual in the {what} (GMRES)", diagnostic=what)
@@ -75,7 +98,7 @@ def gmres(apply: Callable[[np.ndarray], np.ndarray],
             y = np.linalg.solve(np.triu(H[:m, :m]), g[:m])
             x = x + y @ V[:m]
         residual = precondition(rhs - apply(x))
-        beta = np.linalg.norm(residual)
+        beta = float(np.linalg.norm(residual))
     if beta <= target or (beta > 0.5 * previous and beta <= floor_bound):
         return x
     raise SolverError(f"GMRES did not converge in the {what} (relative preconditioned "

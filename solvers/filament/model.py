@@ -60,17 +60,32 @@ def _dot(u: np.ndarray, v: np.ndarray) -> np.ndarray:
     return np.einsum("ij,ij->i", u, v)
 
 
-def local_coefficient(thickness: str, s: np.ndarray, epsilon: float):
+def local_coefficient(thickness: str, s: np.ndarray,
+                      epsilon: float) -> tuple[np.ndarray, np.ndarray]:
     r"""The local slender-body coefficient :math:`c(s)` and :math:`c_s` at the nodes.
 
     Spheroid: constant :math:`\ln(1/\epsilon^2)`. Uniform cylinder: :math:`c(s) =
     \ln(4 q/\epsilon^2)`, :math:`q = s(1-s)`, diverges at the ends, where slender-body
-    theory fails within about one radius; we replace :math:`q` by
+    theory fails within about one radius; the model replaces :math:`q` by
     :math:`\rho = \sqrt{q^2 + q_0^2}`, :math:`q_0 = \epsilon(1-\epsilon)`, which equals the
     value one radius from an end at the end itself, changes :math:`c` by
     :math:`O(\epsilon^2/q^2)` in the interior, keeps :math:`c + 1 > 0` and
     :math:`2c - 2 > 0` (a positive mobility) at every resolution, and is smooth, so the
     discretization keeps its second order once :math:`h < \epsilon`.
+
+    Parameters
+    ----------
+    thickness : str
+        ``"spheroidal"`` or ``"uniform"``.
+    s : numpy.ndarray
+        Arc length of the nodes in [0, 1].
+    epsilon : float
+        Aspect ratio a/L.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        (c, c_s) at the nodes.
     """
     profile = thickness_profile(thickness)
     if thickness != "uniform":
@@ -113,11 +128,11 @@ class FilamentModel:
         self.B, self.B_s, self.B_ss = (stiffness.B(s), stiffness.B_s(s), stiffness.B_ss(s))
         self.elastic = grid.elastic_matrix(self.B)
         self._band_index = _band_index(self.elastic)
+        self.F_g: np.ndarray | None = None
+        self.F_g_s: np.ndarray | None = None
         if scene.gravity is not None:
             self.F_g, self.F_g_s = thickness.F_g(s), thickness.F_g_s(s)
-        else:
-            self.F_g = self.F_g_s = None
-        self.flow = scene.flow
+        self.flow = scene.imposed_flow
         self.nonlocal_ = scene.hydrodynamics == "nonlocal"
         self.delta = 2.0 * eps
         # The x-independent part of the local tension operator (interior nodes).
@@ -234,7 +249,7 @@ class FilamentModel:
         local = BandedLU(self._banded_system(shift, blocks), _BAND, _BAND)
         if not self.nonlocal_:
             return local.solve(rhs.reshape(-1)).reshape(n, 3) + origin
-        K = self.nonlocal_operator(x_tilde, tangent)
+        K = NonlocalOperator(self.grid.s, self.grid.weights, x_tilde, tangent, self.delta)
         mb = self.m * self.b
 
         def apply(v):

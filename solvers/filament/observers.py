@@ -1,21 +1,56 @@
 r"""Observers (trackers) of a filament run: they record diagnostics and check invariants.
 
 An observer is called with the :class:`State` of every step and records it when its
-``interval`` (in the scene's time unit; ``None``: every step) has elapsed. Invariant
-checks raise :class:`~solvers.filament.errors.SolverError`, which stops the run.
+``interval`` (in the scene's time unit; ``None``: every step) has elapsed, and always
+records the final state. An observer ends a run in one of two ways:
+
+- cleanly, by raising :class:`FinishedSimulation` with a reason (in the spirit of
+  py-pde's ``FinishedSimulation``): :func:`~solvers.filament.simulate` then returns a
+  :class:`~solvers.filament.SimulationResult` whose ``stop_reason`` carries that reason
+  and whose observers all hold the state at which the run ended (:class:`StopWhen` wraps
+  a condition);
+- as a failure, by raising :class:`~solvers.errors.SolverError`: ``simulate`` re-raises
+  it, carrying the partial result.
+
+:class:`LengthError` is the run's guard on inextensibility and does either
+(``action="raise"`` or ``"finish"``).
 """
 
 from __future__ import annotations
 
+import numbers
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import SolverError
+from theory.parameters import require_choice
+
+from ..errors import SolverError
 from .grid import Grid
 
-__all__ = ["State", "Observer", "Trajectory", "CentreOfMass", "MidpointTangent",
-           "GyrationOrientation", "LengthError", "length_error"]
+__all__ = ["State", "Observer", "FinishedSimulation", "StopWhen", "Trajectory", "CentreOfMass",
+           "MidpointTangent", "GyrationOrientation", "LengthError", "GUARD_ACTIONS",
+           "length_error"]
+
+GUARD_ACTIONS = ("raise", "finish")
+
+
+class FinishedSimulation(Exception):
+    """Raised by an observer to end a run cleanly.
+
+    Parameters
+    ----------
+    reason : str
+        Why the run ends; it becomes the result's ``stop_reason.message``.
+    kind : str
+        ``"observer"`` (an observer's condition) or ``"guard"`` (an invariant guard
+        that is set to finish rather than raise).
+    """
+
+    def __init__(self, reason: str, kind: str = "observer"):
+        super().__init__(reason)
+        self.reason, self.kind = reason, kind
 
 
 @dataclass(frozen=True)
@@ -32,13 +67,35 @@ class State:
 
 
 def length_error(state: State) -> tuple[float, float]:
-    """(max over nodes of ||x_s| - 1|, |total length - 1|)."""
+    """Length errors of a state.
+
+    Parameters
+    ----------
+    state : State
+        The filament at one time.
+
+    Returns
+    -------
+    tuple of float
+        (max over nodes of ||x_s| - 1|, |total length - 1|).
+    """
     speed = np.linalg.norm(state.x_s, axis=1)
     return float(np.max(np.abs(speed - 1.0))), float(abs(state.grid.integrate(speed) - 1.0))
 
 
 class Observer:
-    """Base class. Subclasses implement :meth:`record`."""
+    """Base class of the trackers; subclasses implement :meth:`record`.
+
+    Parameters
+    ----------
+    interval : float or None
+        Recording interval in the scene's time unit (``None``: every step).
+
+    Attributes
+    ----------
+    times : list of float
+        The times recorded so far (``t`` as an array).
+    """
 
     def __init__(self, interval: float | None = None):
         if interval is not None and not (np.isfinite(interval) and interval > 0):
@@ -46,10 +103,13 @@ class Observer:
         self.interval = interval
         self.times: list[float] = []
         self._next = -np.inf
+        self._last: tuple[float, int] | None = None
 
     def __call__(self, state: State, final: bool = False) -> None:
         # Record at the first state at or after each multiple of the interval (counted from
         # the first record, so that records do not drift), and always the final state.
+        if self._last == (state.t, state.step):
+            return                      # already recorded (a run ending at this state)
         slack = 1e-9 * (self.interval or 0.0)
         due = self.interval is None or state.t >= self._next - slack
         if due or (final and (not self.times or self.times[-1] < state.t)):
@@ -58,9 +118,11 @@ class Observer:
                 periods = np.floor((state.t - origin + slack) / self.interval) + 1
                 self._next = origin + periods * self.interval
             self.times.append(state.t)
+            self._last = (state.t, state.step)
             self.record(state)
 
     def record(self, state: State) -> None:
+        """Record ``state``; may raise :class:`FinishedSimulation` or ``SolverError``."""
         raise NotImplementedError
 
     @property
@@ -73,7 +135,8 @@ class Trajectory(Observer):
 
     def __init__(self, interval: float | None = None):
         super().__init__(interval)
-        self._x, self._T = [], []
+        self._x: list[np.ndarray] = []
+        self._T: list[np.ndarray] = []
 
     def record(self, state):
         self._x.append(state.x.copy())
@@ -93,7 +156,7 @@ class CentreOfMass(Observer):
 
     def __init__(self, interval: float | None = None):
         super().__init__(interval)
-        self._p = []
+        self._p: list[np.ndarray] = []
 
     def record(self, state):
         self._p.append(state.grid.integrate(state.x))
@@ -115,7 +178,8 @@ class MidpointTangent(Observer):
 
     def __init__(self, interval: float | None = None):
         super().__init__(interval)
-        self._p, self._tan = [], []
+        self._p: list[np.ndarray] = []
+        self._tan: list[np.ndarray] = []
 
     def record(self, state):
         self._p.append(state.grid.at_midpoint(state.x))
@@ -148,7 +212,8 @@ class GyrationOrientation(Observer):
 
     def __init__(self, interval: float | None = None):
         super().__init__(interval)
-        self._angle, self._eig = [], []
+        self._angle: list[float] = []
+        self._eig: list[np.ndarray] = []
 
     def record(self, state):
         g = state.grid
@@ -169,23 +234,42 @@ class GyrationOrientation(Observer):
 
 
 class LengthError(Observer):
-    """Inextensibility check: records ``max_node`` (max ||x_s| - 1|) and ``total``
-    (|length - 1|) and raises :class:`SolverError` once ``max_node`` exceeds ``threshold``."""
+    """Inextensibility guard: records ``max_node`` (max ||x_s| - 1|) and ``total``
+    (|length - 1|) and acts once ``max_node`` exceeds ``threshold``.
 
-    def __init__(self, threshold: float = 0.05, interval: float | None = None):
+    Parameters
+    ----------
+    threshold : float
+        The largest tolerated nodal length error, > 0 (``inf``: record only).
+    interval : float or None
+        Recording interval (``None``: every step, as the run's guard does).
+    action : str
+        ``"raise"``: a :class:`~solvers.errors.SolverError` (the run failed);
+        ``"finish"``: :class:`FinishedSimulation` of kind ``"guard"`` (the run ends
+        cleanly and its result says why).
+    """
+
+    def __init__(self, threshold: float = 0.05, interval: float | None = None,
+                 action: str = "raise"):
         super().__init__(interval)
-        if not (np.isfinite(threshold) and threshold > 0):
-            raise ValueError(f"threshold = {threshold!r} must be positive and finite")
-        self.threshold = threshold
-        self._node, self._total = [], []
+        if isinstance(threshold, bool) or not isinstance(threshold, numbers.Real) \
+                or not threshold > 0:
+            raise ValueError(f"threshold = {threshold!r} must be a number in (0, inf]")
+        require_choice("action", action, GUARD_ACTIONS)
+        self.threshold: float = float(threshold)
+        self.action: str = action
+        self._node: list[float] = []
+        self._total: list[float] = []
 
     def record(self, state):
         node, total = length_error(state)
         self._node.append(node)
         self._total.append(total)
         if not node <= self.threshold:
-            raise SolverError(f"length error {node:.3e} exceeds the threshold "
-                              f"{self.threshold:g}", time=state.t, step=state.step,
+            message = f"length error {node:.3e} exceeds the threshold {self.threshold:g}"
+            if self.action == "finish":
+                raise FinishedSimulation(message, kind="guard")
+            raise SolverError(message, time=state.t, step=state.step,
                               diagnostic="length error")
 
     @property
@@ -195,3 +279,28 @@ class LengthError(Observer):
     @property
     def total(self) -> np.ndarray:
         return np.asarray(self._total)
+
+
+class StopWhen(Observer):
+    """Ends the run cleanly when ``condition(state)`` returns a reason.
+
+    Parameters
+    ----------
+    condition : callable
+        ``condition(state) -> str | None``, evaluated at every recorded state; a
+        non-empty string ends the run with that reason (:class:`FinishedSimulation`).
+    interval : float or None
+        Evaluation interval (``None``: every step).
+    """
+
+    def __init__(self, condition: Callable[[State], str | None],
+                 interval: float | None = None):
+        super().__init__(interval)
+        if not callable(condition):
+            raise TypeError(f"condition = {condition!r} must be callable")
+        self.condition = condition
+
+    def record(self, state):
+        reason = self.condition(state)
+        if reason:
+            raise FinishedSimulation(str(reason))

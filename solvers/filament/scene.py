@@ -192,9 +192,25 @@ class Scene:
             return 0.0, 1.0, float(self.gravity.beta)
         if self.flow is None:
             return 0.0, 1.0, 1.0
+        mu_bar = float(self.mu_bar)  # type: ignore[arg-type]  # set with every flow
         if self.time_unit == "flow":
-            return 1.0, 1.0 / float(self.mu_bar), 1.0
-        return float(self.mu_bar), 1.0, 1.0
+            return 1.0, 1.0 / mu_bar, 1.0
+        return mu_bar, 1.0, 1.0
+
+    @property
+    def imposed_rate(self) -> float:
+        r"""The fastest rate the scene imposes, in its own time unit: :math:`a` times the
+        flow's ``rate`` for a flow (:math:`\bar\mu` in elastic time, 1 in flow time for
+        shear and extension), else 1 (the time unit's own rate)."""
+        flow = self.imposed_flow
+        if flow is None:
+            return 1.0
+        return self.coefficients[0] * float(flow.rate)
+
+    @property
+    def imposed_flow(self) -> Flow | None:
+        """The flow as a :class:`Flow` (names are resolved at construction)."""
+        return self.flow if isinstance(self.flow, Flow) else None
 
     @property
     def slenderness(self) -> Slenderness:

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 import scipy.linalg as sla
 
+from solvers.errors import SolverError
 from solvers.filament.banded import BandedLU, TridiagonalLU
-from solvers.filament.errors import SolverError
 
 
 def random_band(rng, n, kl, ku, dominance=2.0):

@@ -15,11 +15,22 @@ from solvers.filament import (
     MidpointTangent,
     Resolution,
     Scene,
+    SemiImplicitBDF2,
     StraightFilament,
     simulate,
 )
+from solvers.filament.grid import Grid
 from theory.shear import rod_angle
-from verification.runs import normal_deflection
+
+
+def normal_deflection(x):
+    """In-plane normal deflection from the straight line through the midpoint along the
+    midpoint tangent [thesis eq. 4.12] (a local copy: solver tests do not import the
+    verification layer)."""
+    grid = Grid(x.shape[0])
+    r, t = grid.at_midpoint(x), grid.tangent_at_midpoint(x)
+    t = t / np.linalg.norm(t)
+    return (x - r - np.outer(grid.s - 0.5, t)) @ np.array([-t[1], t[0], 0.0])
 
 
 def slope(h, err):
@@ -52,7 +63,7 @@ def _sedimentation(N, dt, t_end, initial=None, doublings=10):
         scene = dataclasses.replace(scene, initial=initial)
     mid = MidpointTangent(None)
     result = simulate(scene, Resolution(N=N, dt=dt, penalty=5.0), t_end, observers=[mid],
-                      startup_doublings=doublings)
+                      integrator=SemiImplicitBDF2(doublings))
     return result, mid
 
 

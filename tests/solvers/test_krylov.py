@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from solvers.filament.errors import SolverError
+from solvers.errors import SolverError
 from solvers.filament.krylov import gmres
 
 

@@ -15,6 +15,7 @@ from solvers.filament import (
     Observer,
     Resolution,
     Scene,
+    SemiImplicitBDF2,
     SolverError,
     State,
     StraightFilament,
@@ -161,10 +162,23 @@ def test_length_error_catches_nan():
         LengthError(0.05)(state_of(x, g))
 
 
-@pytest.mark.parametrize("threshold", [0.0, -1.0, math.inf, math.nan])
+@pytest.mark.parametrize("threshold", [0.0, -1.0, math.nan, "0.05", True])
 def test_length_error_rejects_bad_threshold(threshold):
     with pytest.raises(ValueError, match="threshold"):
         LengthError(threshold)
+
+
+def test_length_error_with_infinite_threshold_only_records():
+    g = Grid(9)
+    x = np.outer(2.0 * g.s, [1.0, 0.0, 0.0])      # |x_s| = 2: a 100% length error
+    guard = LengthError(math.inf)
+    guard(state_of(x, g))
+    np.testing.assert_allclose(guard.max_node, [1.0], rtol=1e-14)
+
+
+def test_length_error_rejects_bad_action():
+    with pytest.raises(ValueError, match="action"):
+        LengthError(0.05, action="warn")
 
 
 # -- CentreOfMass -----------------------------------------------------------------------
@@ -243,7 +257,7 @@ def test_observers_in_a_run_record_on_schedule(doublings):
     traj = Trajectory(interval=0.002)
     every = MidpointTangent()
     result = simulate(scene, Resolution(N=9, dt=1e-3), 0.0105, observers=[traj, every],
-                      startup_doublings=doublings)
+                      integrator=SemiImplicitBDF2(doublings))
     assert result.steps == 11 + doublings
     assert result.t == pytest.approx(0.011, rel=1e-12)
     np.testing.assert_allclose(traj.t, [0.0, 0.002, 0.004, 0.006, 0.008, 0.010, 0.011],

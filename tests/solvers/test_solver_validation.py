@@ -1,11 +1,11 @@
-"""Tests for solvers.filament.solver: input validation, failure modes, determinism and the
-BDF2 time stepping against closed forms [thesis eq. 2.15-2.17]."""
+"""Tests for solvers.filament.solver (the run loop) with the default integrator: input
+validation, failure modes, determinism and the BDF2 time stepping against closed forms
+[thesis eq. 2.15-2.17]."""
 
 import math
 
 import numpy as np
 import pytest
-import scipy.linalg as sla
 
 from solvers.filament import (
     CallableFlow,
@@ -14,16 +14,15 @@ from solvers.filament import (
     MidpointTangent,
     Resolution,
     Scene,
+    SemiImplicitBDF2,
     Shear,
     SolverError,
     StraightFilament,
-    Trajectory,
     default_penalty,
     simulate,
 )
 from solvers.filament.grid import Grid
 from solvers.filament.scene import CosinePerturbation
-from solvers.filament.solver import step_sizes
 
 SHEAR_SCENE = dict(flow="shear", mu_bar=10.0, time_unit="flow")
 
@@ -52,52 +51,50 @@ def test_resolution_penalty_dt_message_names_the_product():
 
 
 @pytest.mark.parametrize("dt, expected", [
-    # zeta = 400 [thesis section 4.2.2] where 400 dt <= 1/4, else 0.25/dt.
+    # zeta = 400 [thesis section 4.2.2] where 400 dt <= 1/4, else 0.25/dt (unit rate).
     (1e-5, 400.0), (1e-4, 400.0), (6.25e-4, 400.0), (1e-3, 250.0), (1e-2, 25.0), (0.5, 0.5),
 ])
 def test_default_penalty(dt, expected):
     assert default_penalty(dt) == pytest.approx(expected, rel=1e-15)
-    assert Resolution(N=17, dt=dt).penalty == pytest.approx(expected, rel=1e-15)
-    assert Resolution(N=17, dt=dt).penalty * dt <= 0.25 * (1 + 1e-15)
+    resolved = Resolution(N=17, dt=dt).for_scene(Scene())
+    assert resolved.penalty == pytest.approx(expected, rel=1e-15)
+    assert resolved.penalty * dt <= 0.25 * (1 + 1e-15)
+
+
+@pytest.mark.parametrize("dt, rate, expected", [
+    # 400 per unit of the fastest imposed rate (never below the thesis's 400), capped at
+    # 0.25/dt: the solver module docstring.
+    (1e-7, 1e4, 2.5e6), (1e-8, 1e4, 4e6), (1e-6, 0.1, 400.0), (1e-6, 10.0, 4000.0),
+])
+def test_default_penalty_scales_with_the_imposed_rate(dt, rate, expected):
+    assert default_penalty(dt, rate) == pytest.approx(expected, rel=1e-15)
+
+
+def test_resolution_leaves_the_default_penalty_to_the_scene():
+    # Elastic time at mu_bar = 1e3: the compressional flow strains at rate 1e3.
+    resolution = Resolution(N=17, dt=1e-8)
+    assert resolution.penalty is None
+    scene = Scene(flow="compression", mu_bar=1e3)
+    assert resolution.for_scene(scene).penalty == pytest.approx(4e5, rel=1e-15)
+    fixed = Resolution(N=17, dt=1e-8, penalty=10.0)
+    assert fixed.for_scene(scene) is fixed
+
+
+@pytest.mark.parametrize("value", [0.0, 0.5, math.nan, -1.0])
+def test_resolution_rejects_bad_gmres_rtol(value):
+    with pytest.raises(ValueError, match="gmres_rtol"):
+        Resolution(N=17, dt=1e-3, gmres_rtol=value)
 
 
 def test_resolution_accepts_zero_penalty_and_records_itself():
     r = Resolution(N=17, dt=1e-3, penalty=0.0)
-    assert r.as_dict() == {"N": 17, "dt": 1e-3, "penalty": 0.0}
+    assert r.as_dict() == {"N": 17, "dt": 1e-3, "penalty": 0.0, "gmres_rtol": 1e-10}
 
 
 @pytest.mark.parametrize("t_end", [0.0, -1.0, math.nan, math.inf])
 def test_simulate_rejects_bad_t_end(t_end):
     with pytest.raises(ValueError, match=r"\bt_end\b"):
         simulate(Scene(), Resolution(N=9, dt=1e-3), t_end)
-
-
-@pytest.mark.parametrize("doublings", [-1, 41, 1.5, True])
-def test_simulate_rejects_bad_startup_doublings(doublings):
-    with pytest.raises(ValueError, match="startup_doublings"):
-        simulate(Scene(), Resolution(N=9, dt=1e-3), 1e-3, startup_doublings=doublings)
-
-
-@pytest.mark.parametrize("doublings", [math.inf, math.nan])
-def test_simulate_rejects_non_finite_startup_doublings(doublings):
-    with pytest.raises(ValueError, match="startup_doublings"):
-        simulate(Scene(), Resolution(N=9, dt=1e-3), 1e-3, startup_doublings=doublings)
-
-
-def documented_sizes(dt, steps, K):
-    """The start-up of the solver's module docstring: a first-order step of dt/2^K, then
-    the levels dt/2^K, dt/2^(K-1), ..., dt/2, then steps - 1 steps of dt."""
-    return [dt / 2**K] + [dt / 2 ** (K - j) for j in range(K)] + [dt] * (steps - 1)
-
-
-@pytest.mark.parametrize("K", [0, 1, 4, 10])
-def test_step_sizes_ramp(K):
-    # The ramp sums to dt exactly (powers of two), so later times are multiples of dt.
-    dt, steps = 0.02, 5
-    sizes = step_sizes(dt, steps, K)
-    np.testing.assert_allclose(sizes, documented_sizes(dt, steps, K), rtol=1e-15)
-    assert sum(sizes[:K + 1]) == pytest.approx(dt, rel=1e-15)
-    assert sum(sizes) == pytest.approx(steps * dt, rel=1e-14)
 
 
 # -- failures raise SolverError, never NaN ------------------------------------------------
@@ -120,7 +117,8 @@ def test_nan_velocity_raises_solver_error_with_location(doublings, step):
     scene = Scene(flow=nan_after(0.05), mu_bar=10.0, time_unit="flow",
                   initial=StraightFilament(angle=0.3))
     with pytest.raises(SolverError) as info:
-        simulate(scene, Resolution(N=17, dt=1e-2), 0.2, startup_doublings=doublings)
+        simulate(scene, Resolution(N=17, dt=1e-2), 0.2,
+                 integrator=SemiImplicitBDF2(startup_doublings=doublings))
     err = info.value
     assert err.diagnostic == "blow-up"
     assert err.time == pytest.approx(0.07, rel=1e-12)
@@ -171,7 +169,7 @@ def test_short_shear_run_is_finite_with_error_indicators():
     initial_error = np.max(np.abs(np.linalg.norm(g.d(initial.positions(g.s), 1), axis=1)
                                   - 1.0))
     result = simulate(scene, resolution, 0.1)
-    assert result.resolution is resolution and result.scene is scene
+    assert result.resolution == resolution.for_scene(scene) and result.scene is scene
     assert result.t == pytest.approx(0.1, rel=1e-12)
     assert result.x.shape == (17, 3) and result.tension.shape == (17,)
     assert np.all(np.isfinite(result.x)) and np.all(np.isfinite(result.tension))
@@ -194,103 +192,6 @@ def test_same_inputs_same_outputs(hydrodynamics):
     np.testing.assert_array_equal(first.x, second.x)
     np.testing.assert_array_equal(first.tension, second.tension)
     assert first.error_indicator == second.error_indicator
-
-
-# -- a rigid rod in shear: Jeffery's orbit of an infinitely thin rod -----------------------
-THETA0 = 17 * math.pi / 18
-
-
-def rod_angle(t):
-    """theta_t = -sin^2 theta [thesis eq. 2.29]: cot theta = cot theta0 + t."""
-    return np.arctan2(math.sin(THETA0), math.cos(THETA0) + t * math.sin(THETA0))
-
-
-def rod_errors(hydrodynamics, dts, t_end=4.0):
-    errors = []
-    for dt in dts:
-        scene = Scene(**SHEAR_SCENE, hydrodynamics=hydrodynamics,
-                      initial=StraightFilament(angle=THETA0))
-        tangent = MidpointTangent()
-        simulate(scene, Resolution(N=17, dt=dt), t_end, observers=[tangent])
-        assert tangent.t[-1] == pytest.approx(t_end, rel=1e-12)
-        errors.append(np.max(np.abs(tangent.angle - rod_angle(tangent.t))))
-    return np.array(errors)
-
-
-@pytest.mark.parametrize("hydrodynamics", ["local", "nonlocal"])
-def test_rod_in_shear_rotates_with_bdf2_order(hydrodynamics):
-    # A straight rod stays straight in a linear flow and its normal velocity is the
-    # flow's (the tension only acts along it, local or non-local): it rotates as a
-    # material line, theta(t) = atan2(sin th0, cos th0 + t sin th0). The time error is
-    # BDF2's: observed order from dt = 4e-2, 2e-2, 1e-2 at t_end = 4 within 0.2 of 2, and
-    # the angle is within 1e-4 rad of the closed form at dt = 1e-2.
-    dts = np.array([4e-2, 2e-2, 1e-2])
-    errors = rod_errors(hydrodynamics, dts)
-    order = np.polyfit(np.log(dts), np.log(errors), 1)[0]
-    assert abs(order - 2.0) < 0.2, errors
-    assert errors[-1] < 1e-4
-
-
-# -- small-amplitude relaxation: the scheme's exact amplification factors -------------------
-def amplification(mu, sizes):
-    """u^n for u' = -mu u, u^0 = 1, under the solver's scheme [module docstring]:
-    implicit Euler for the first size, then variable-step BDF2 (Wang & Ruuth 2008)."""
-    u = [1.0, 1.0 / (1.0 + mu * sizes[0])]
-    for k_prev, k in zip(sizes[:-1], sizes[1:], strict=True):
-        w = k / k_prev
-        u.append(((1 + w) * u[-1] - w**2 / (1 + w) * u[-2]) / ((1 + 2 * w) / (1 + w)
-                                                                + mu * k))
-    return np.array(u)
-
-
-def first_bending_mode(N, stiffness, hydrodynamics, epsilon):
-    """Eigenpair of the linearized normal dynamics u_t = -Mob A u of a straight filament:
-    A the elastic matrix, Mob = (c+1) I, plus S_delta (the normal action of K_delta on a
-    straight filament, eq. 2.18) for non-local scenes. numpy/scipy eigensolvers."""
-    g = Grid(N)
-    B = np.ones(N) if stiffness == "constant" else 16 * g.s**2 * (1 - g.s) ** 2
-    A = g.elastic_matrix(B).toarray()
-    c = 2.0 * math.log(1.0 / epsilon)
-    mobility = (c + 1.0) * np.eye(N)
-    if hydrodynamics == "nonlocal":
-        delta = 2 * epsilon
-        kernel = g.weights[None, :] / np.sqrt((g.s[:, None] - g.s[None, :]) ** 2 + delta**2)
-        mobility += kernel - np.diag(kernel.sum(axis=1))
-    lam, V = sla.eig(mobility @ A)
-    order = np.argsort(lam.real)
-    mu, v = lam.real[order[2]], V.real[:, order[2]]
-    return mu, v / np.max(np.abs(v))
-
-
-@pytest.mark.parametrize("stiffness, hydrodynamics, amplitude, gmres_rtol, tol", [
-    # Tolerances: the neglected nonlinearity is O(amplitude^2) relative (tension and the
-    # tilt of the mobility); non-local solves also carry gmres_rtol relative to the
-    # positions, i.e. gmres_rtol / amplitude relative to the mode.
-    ("constant", "local", 1e-6, 1e-10, 1e-9),
-    ("uniform-material", "local", 1e-6, 1e-10, 1e-9),
-    ("constant", "nonlocal", 1e-4, 1e-12, 1e-6),
-])
-@pytest.mark.parametrize("doublings", [0, 10])
-def test_small_bending_mode_decays_by_the_scheme_amplification(stiffness, hydrodynamics,
-                                                               amplitude, gmres_rtol, tol,
-                                                               doublings):
-    # A straight filament displaced by amplitude * (first bending eigenvector) relaxes in
-    # that mode; its amplitude after each step is the scheme's amplification factor for
-    # u' = -mu u, mu the eigenvalue (dt = 0.1 / mu, 40 steps: e^-4 decay).
-    N, epsilon = 33, 0.01
-    mu, v = first_bending_mode(N, stiffness, hydrodynamics, epsilon)
-    dt, steps = 0.1 / mu, 40
-    scene = Scene(epsilon=epsilon, stiffness=stiffness, hydrodynamics=hydrodynamics,
-                  initial=StraightFilament(angle=0.0, perturbation=lambda s: amplitude * v))
-    trajectory = Trajectory()
-    simulate(scene, Resolution(N=N, dt=dt), steps * dt, observers=[trajectory],
-             gmres_rtol=gmres_rtol, startup_doublings=doublings)
-    y = trajectory.x[:, :, 1] / amplitude
-    expected = amplification(mu, documented_sizes(dt, steps, doublings))
-    assert len(expected) == len(y)
-    np.testing.assert_allclose(y @ v / (v @ v), expected, rtol=0, atol=tol)
-    # ... and the shape stays the eigenvector (no other mode is excited).
-    np.testing.assert_allclose(y, np.outer(expected, v), rtol=0, atol=50 * tol)
 
 
 # -- a stiff straight rod sedimenting: the rigid-rod mobility -------------------------------
