@@ -14,14 +14,18 @@ and :math:`\bar\mu = 8\pi\mu\dot\gamma L^4/\kappa` [thesis eq. 2.8].
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
+from theory.eigen.stretching import SIGMA_MAX
 from theory.parameters import (
+    ParameterTypeError,
     log_slenderness,
     require_finite,
     require_in_range,
     require_integer,
+    require_integers,
     require_positive,
 )
 
@@ -35,10 +39,33 @@ __all__ = [
     "biharmonic_variance",
     "fluctuation_variance",
     "end_variance",
+    "FluctuationVariance",
+    "SIGMA_MAX",
+    "EIGENVALUE_INDEX_MAX",
+    "MODE_INDEX_MAX",
 ]
 
 
-def stretched_tension(s, mu_bar, epsilon):
+def _product(factors: list[tuple[Any, int]]) -> np.ndarray | float:
+    r""":math:`\prod_i f_i^{p_i}` without intermediate overflow or underflow.
+
+    Each factor is split as :math:`f = m\,2^e` (``numpy.frexp``, :math:`|m| \in [1/2, 1)`);
+    the mantissas are multiplied (a few roundings, as the plain product) and the exponents
+    added, and ``numpy.ldexp`` gives the result: ``inf`` (or 0) only when the result itself
+    is beyond the float range.
+    """
+    mantissa: Any = 1.0
+    exponent: Any = 0
+    for value, power in factors:
+        m, e = np.frexp(np.asarray(value, dtype=float))
+        mantissa = mantissa * m**power
+        exponent = exponent + power * e.astype(np.int64)
+    with np.errstate(over="ignore", under="ignore"):
+        # ldexp's exponent is a C int: clip beyond the float range (the result is inf or 0)
+        return np.ldexp(mantissa, np.clip(exponent, -5000, 5000).astype(np.int32))[()]
+
+
+def stretched_tension(s: Any, mu_bar: Any, epsilon: Any) -> np.ndarray | float:
     r"""Tension in a straight filament on the extensional axis [thesis eq. 2.38].
 
     .. math:: T(s) = \frac{\bar\mu}{4 (c - 1)}\, s (1 - s), \qquad s \in [0, 1],
@@ -53,6 +80,11 @@ def stretched_tension(s, mu_bar, epsilon):
         Flow strength :math:`\bar\mu > 0`.
     epsilon : array_like
         Aspect ratio in (0, 0.5).
+
+    Returns
+    -------
+    float or ndarray
+        :math:`T(s)` in units of :math:`\kappa/L^2`, broadcast shape of the inputs.
     """
     s = require_in_range("s", s, 0.0, 1.0, low_open=False, high_open=False)
     mu_bar = require_positive("mu_bar", mu_bar)
@@ -60,7 +92,8 @@ def stretched_tension(s, mu_bar, epsilon):
     return (mu_bar * (s * (1.0 - s)) / (4.0 * (c - 1.0)))[()]
 
 
-def stretched_tension_dimensional(x, viscosity, strain_rate, length, epsilon):
+def stretched_tension_dimensional(x: Any, viscosity: Any, strain_rate: Any, length: Any,
+                                  epsilon: Any) -> np.ndarray | float:
     r"""Dimensional tension along the extensional axis [thesis eq. 2.39].
 
     .. math:: T(x) = \frac{2\pi\mu\dot\gamma}{\ln(1/(\epsilon^2 e))}
@@ -78,6 +111,12 @@ def stretched_tension_dimensional(x, viscosity, strain_rate, length, epsilon):
         in any consistent units.
     epsilon : array_like
         Aspect ratio in (0, 0.5).
+
+    Returns
+    -------
+    float or ndarray
+        :math:`T(x)` in the units of :math:`\mu\dot\gamma L^2` (force); ``inf`` only if
+        the value exceeds the float range.
     """
     viscosity = require_positive("viscosity", viscosity)
     strain_rate = require_positive("strain_rate", strain_rate,
@@ -95,10 +134,11 @@ def stretched_tension_dimensional(x, viscosity, strain_rate, length, epsilon):
                          f"(the filament spans [-length/2, length/2])")
     c = log_slenderness(epsilon)
     # (L/2 - x)(L/2 + x) instead of L^2/4 - x^2: no cancellation near the ends.
-    return (2.0 * np.pi * viscosity * strain_rate / (c - 1.0) * (half - x) * (half + x))[()]
+    return _product([(2.0 * np.pi / (c - 1.0), 1), (viscosity, 1), (strain_rate, 1),
+                     (half - x, 1), (half + x, 1)])
 
 
-def sigma_tilde(mu_bar, epsilon):
+def sigma_tilde(mu_bar: Any, epsilon: Any) -> np.ndarray | float:
     r"""Tension-to-bending ratio :math:`\tilde\Sigma` [thesis eq. 2.40-2.41].
 
     .. math:: \tilde\Sigma = \frac{\bar\mu}{4\pi^4 \ln(1/(\epsilon^2 e))}
@@ -116,13 +156,19 @@ def sigma_tilde(mu_bar, epsilon):
         Flow strength :math:`\bar\mu > 0`.
     epsilon : array_like
         Aspect ratio in (0, 0.5).
+
+    Returns
+    -------
+    float or ndarray
+        :math:`\tilde\Sigma`.
     """
     mu_bar = require_positive("mu_bar", mu_bar)
     c = log_slenderness(epsilon)
     return (mu_bar / (4.0 * np.pi**4 * (c - 1.0)))[()]
 
 
-def sigma_tilde_dimensional(viscosity, strain_rate, length, bending_modulus, epsilon):
+def sigma_tilde_dimensional(viscosity: Any, strain_rate: Any, length: Any,
+                            bending_modulus: Any, epsilon: Any) -> np.ndarray | float:
     r""":math:`\tilde\Sigma` from dimensional quantities [thesis eq. 2.41].
 
     .. math:: \tilde\Sigma = \frac{2\mu\dot\gamma L^4}{\pi^3 \kappa \ln(1/(\epsilon^2 e))},
@@ -135,6 +181,12 @@ def sigma_tilde_dimensional(viscosity, strain_rate, length, bending_modulus, eps
         :math:`\mu, \dot\gamma, L, \kappa > 0` in consistent units.
     epsilon : array_like
         Aspect ratio in (0, 0.5).
+
+    Returns
+    -------
+    float or ndarray
+        :math:`\tilde\Sigma` (dimensionless); ``inf`` only if the value exceeds the float
+        range.
     """
     viscosity = require_positive("viscosity", viscosity)
     strain_rate = require_positive("strain_rate", strain_rate,
@@ -142,9 +194,9 @@ def sigma_tilde_dimensional(viscosity, strain_rate, length, bending_modulus, eps
     length = require_positive("length", length)
     bending_modulus = require_positive("bending_modulus", bending_modulus)
     c = log_slenderness(epsilon)
-    # L^4/kappa grouped: both are small in SI units for biopolymers (1e-20 / 1e-26).
-    return (2.0 * viscosity * strain_rate / (np.pi**3 * (c - 1.0))
-            * (length**4 / bending_modulus))[()]
+    # SI values of biopolymers are tiny (L^4 ~ 1e-20, kappa ~ 1e-26): no underflow either
+    return _product([(2.0 / (np.pi**3 * (c - 1.0)), 1), (viscosity, 1), (strain_rate, 1),
+                     (length, 4), (bending_modulus, -1)])
 
 
 # -- thermal fluctuations of a stretched filament [thesis 2.6.1, appendix A] ---------------
@@ -153,23 +205,39 @@ def sigma_tilde_dimensional(viscosity, strain_rate, length, bending_modulus, eps
 # rescaled coordinate of eq. 2.40 is xi = pi x); variances are in units of L^2.
 
 
-def _mode_index(n):
-    return np.vectorize(lambda k: require_integer("n", k, 1), otypes=[int])(n)
+#: Largest mode index of :func:`biharmonic_eigenvalue` (every integer below it is a float).
+EIGENVALUE_INDEX_MAX = 10**15
+#: Largest mode index of :func:`biharmonic_mode`: the phase :math:`k_n x` is rounded to
+#: about :math:`10^{-16} k_n`, i.e. :math:`3\times10^{-9}` at this index.
+MODE_INDEX_MAX = 10**7
 
 
-def biharmonic_eigenvalue(n):
+def biharmonic_eigenvalue(n: Any) -> np.ndarray | float:
     r"""Eigenvalue :math:`\Lambda_n(0) = (k_n/\pi)^4` of the unstretched problem
-    [thesis eq. A.25, A.28], :math:`\cos k_n \cosh k_n = 1`, so
-    :math:`\Lambda_n \simeq (n + 1/2)^4`. Bending modes :math:`n \ge 1` only.
+    [thesis eq. A.25, A.28].
+
+    :math:`\cos k_n \cosh k_n = 1`, :math:`k_n = (n + 1/2)\pi + \delta_n`
+    (:func:`theory.eigen.free_beam_wavenumber`), evaluated as
+    :math:`(n + 1/2 + \delta_n/\pi)^4` (so :math:`\Lambda_n \simeq (n + 1/2)^4`). Only the
+    roots asked for are computed, so large indices cost nothing extra.
+
+    Parameters
+    ----------
+    n : int or array_like of int
+        Bending mode indices, integers in :math:`[1, 10^{15}]`.
+
+    Returns
+    -------
+    float or ndarray
+        :math:`\Lambda_n(0)`, shape of ``n``.
     """
-    from theory.eigen import free_beam_wavenumbers
+    from theory.eigen.free_beam import free_beam_offset
 
-    n = _mode_index(n)
-    k = free_beam_wavenumbers(int(n.max()))
-    return ((k[n - 1] / np.pi) ** 4)[()]
+    n = require_integers("n", n, 1, EIGENVALUE_INDEX_MAX)
+    return ((n + 0.5 + free_beam_offset(n) / np.pi) ** 4)[()]
 
 
-def biharmonic_mode(n, x):
+def biharmonic_mode(n: Any, x: Any) -> np.ndarray | float:
     r"""Bending mode :math:`W^{(n)}` of the unstretched filament [thesis eq. A.25-A.28],
     normalized as :math:`\int_{-1/2}^{1/2} W^2\,dx = 1` (eq. A.16 with :math:`L = 1`).
 
@@ -181,19 +249,31 @@ def biharmonic_mode(n, x):
         W^{(n)}(x) = \frac{\sin k x}{\sin(k/2)} + \frac{\sinh k x}{\sinh(k/2)}
         \quad (n \text{ even: odd modes}),
 
-    with :math:`k = k_n` (:func:`theory.eigen.free_beam_wavenumbers`); the free-end
+    with :math:`k = k_n` (:func:`theory.eigen.free_beam_wavenumber`); the free-end
     conditions :math:`W'' = W''' = 0` at :math:`x = \pm 1/2` become
     :math:`\tan(k/2) = \mp\tanh(k/2)`, equivalent to eq. A.28, and these forms have unit mean
     square with :math:`|W(\pm 1/2)| = 2`. This is eq. A.26-A.27 shifted to the centre; the
     hyperbolic parts are written as :math:`e^{k(|x| - 1/2)}` ratios so that nothing
     overflows for large :math:`n`. Sign: :math:`W(1/2) = 2`.
-    """
-    from theory.eigen import free_beam_wavenumbers
 
-    n = _mode_index(n)
+    Parameters
+    ----------
+    n : int or array_like of int
+        Bending mode indices, integers in :math:`[1, 10^7]`.
+    x : array_like
+        Position in units of L, in [-1/2, 1/2] (broadcast with ``n``).
+
+    Returns
+    -------
+    float or ndarray
+        :math:`W^{(n)}(x)`.
+    """
+    from theory.eigen import free_beam_wavenumber
+
+    n = require_integers("n", n, 1, MODE_INDEX_MAX)
     x = require_in_range("x", x, -0.5, 0.5, low_open=False, high_open=False)
     n, x = np.broadcast_arrays(n, x)
-    k = free_beam_wavenumbers(int(n.max()))[n - 1]
+    k = np.asarray(free_beam_wavenumber(n))
     a = np.abs(x)
     # cosh(kx)/cosh(k/2) and sinh(k|x|)/sinh(k/2) without overflow:
     decay = np.exp(k * (a - 0.5))
@@ -204,7 +284,7 @@ def biharmonic_mode(n, x):
                     np.sin(k * x) / np.sin(k / 2) + np.sign(x) * sh)[()]
 
 
-def biharmonic_variance(x):
+def biharmonic_variance(x: Any) -> np.ndarray | float:
     r"""Closed form of :math:`V(x; 0)\,\ell_p/L^3` for the unstretched filament
     [thesis eq. 2.43 at :math:`\tilde\Sigma = 0`, appendix A.3]:
 
@@ -218,7 +298,16 @@ def biharmonic_variance(x):
     :math:`\partial_x^4 G(x, y) = \delta(x - y) - 1 - 12 x y`,
     :math:`\int G\,dx = \int x G\,dx = 0` (its eigen-expansion is the mode sum). Derived with
     sympy (``tests/theory/test_extension.py``); the end value is :math:`1/105`.
-    ``x`` in units of L, in [-1/2, 1/2].
+
+    Parameters
+    ----------
+    x : array_like
+        Position in units of L, in [-1/2, 1/2].
+
+    Returns
+    -------
+    float or ndarray
+        :math:`V(x; 0)\,\ell_p/L^3`, shape of ``x``.
     """
     x = require_in_range("x", x, -0.5, 0.5, low_open=False, high_open=False)
     x2 = x * x
@@ -227,7 +316,17 @@ def biharmonic_variance(x):
 
 @dataclass(frozen=True)
 class FluctuationVariance:
-    """:math:`V(x; \\tilde\\Sigma)/L^2` with its error estimate and the resolution used."""
+    """:math:`V(x; \\tilde\\Sigma)/L^2` with its error estimate and the resolution used.
+
+    Attributes
+    ----------
+    x, variance, error : ndarray
+        Positions (units of L), variances (units of L^2) and their error estimates.
+    resolution : int
+        Galerkin resolution :math:`N` (Richardson from :math:`N/2` and :math:`N`).
+    n_modes : int or None
+        Number of modes summed (``None``: all of the discretization's).
+    """
 
     x: np.ndarray
     variance: np.ndarray
@@ -236,7 +335,8 @@ class FluctuationVariance:
     n_modes: int | None
 
 
-def _variance_kernel(x, sigma_tilde, n, n_modes):
+def _variance_kernel(x: np.ndarray, sigma_tilde: float, n: int,
+                     n_modes: int | None) -> np.ndarray:
     r""":math:`\pi^{-3}\sum_n (\text{basis}(\xi)^T y_n)^2/\Lambda_n` over the discrete bending
     modes (all of them, or the first ``n_modes``) of the Galerkin problem at ``n``."""
     from scipy.linalg import cho_factor, cho_solve, eigh
@@ -245,10 +345,11 @@ def _variance_kernel(x, sigma_tilde, n, n_modes):
     from theory.eigen.stretching import stretching_problem
 
     disc = get_discretization("galerkin").assemble(stretching_problem(sigma_tilde), n)
+    A, B = np.asarray(disc.A), np.asarray(disc.B)
     # The first two Legendre-Galerkin basis functions span the rigid modes {1, xi}, exact
     # eigenvectors of the discrete problem; Q spans their B-orthogonal complement.
-    Q = np.vstack([-np.linalg.solve(disc.B[:2, :2], disc.B[:2, 2:]), np.eye(n - 2)])
-    K, M = Q.T @ disc.A @ Q, Q.T @ disc.B @ Q
+    Q = np.vstack([-np.linalg.solve(B[:2, :2], B[:2, 2:]), np.eye(n - 2)])
+    K, M = Q.T @ A @ Q, Q.T @ B @ Q
     b = disc.evaluate(Q, np.pi * np.ravel(x), 0)
     if n_modes is None:
         total = np.einsum("ij,ji->i", b, cho_solve(cho_factor(K), b.T))
@@ -262,8 +363,14 @@ def _variance_kernel(x, sigma_tilde, n, n_modes):
     return total.reshape(np.shape(x)) / np.pi**3
 
 
-def fluctuation_variance(x, sigma_tilde, lp_over_L, *, n_modes=None, resolution=256,
-                         full_output=False):
+def _sigma_tilde(value: Any) -> np.ndarray:
+    return require_in_range("sigma_tilde", value, 0.0, SIGMA_MAX, low_open=False,
+                            high_open=False, why="the strain rate of eq. 2.40")
+
+
+def fluctuation_variance(x: Any, sigma_tilde: float, lp_over_L: float, *,
+                         n_modes: int | None = None, resolution: int = 256,
+                         full_output: bool = False) -> np.ndarray | float | FluctuationVariance:
     r"""Local variance of thermal shape fluctuations of a stretched filament
     [thesis eq. 2.43, A.24], in units of :math:`L^2`:
 
@@ -272,7 +379,7 @@ def fluctuation_variance(x, sigma_tilde, lp_over_L, *, n_modes=None, resolution=
 
     summed over the bending modes of eq. 2.40 (the rigid modes :math:`1` and :math:`\xi`
     are excluded, as in the thesis: the filament's mean orientation stays on the axis),
-    with :math:`W^{(n)}` normalized by eq. A.16. ``x`` in units of L, in [-1/2, 1/2].
+    with :math:`W^{(n)}` normalized by eq. A.16.
 
     Method: the mode sum is the diagonal of the generalized Green's function of
     :math:`D_{\tilde\Sigma}` on the complement of the rigid modes, which the
@@ -281,43 +388,91 @@ def fluctuation_variance(x, sigma_tilde, lp_over_L, *, n_modes=None, resolution=
     no truncation. Its error falls as :math:`N^{-3}` (measured: the kernel's third
     derivative jumps at :math:`x = x'`), so the result is Richardson-extrapolated from
     :math:`N/2` and :math:`N` and the error estimate is :math:`|V_N - V_{N/2}|/7`.
-    ``n_modes``: sum only the first ``n_modes`` bending modes instead (the thesis used
-    1000); the error estimate then also contains the truncation (full minus truncated).
     At :math:`\tilde\Sigma = 0` this is :func:`biharmonic_variance` in closed form.
-    ``full_output=True`` returns a :class:`FluctuationVariance`.
+
+    Parameters
+    ----------
+    x : array_like
+        Positions in units of L, in [-1/2, 1/2].
+    sigma_tilde : float
+        Strain rate :math:`\tilde\Sigma`, in [0, :data:`SIGMA_MAX`] = [0, 1e6] (the range
+        of :func:`theory.eigen.stretching_problem`).
+    lp_over_L : float
+        Persistence length over length, positive and finite.
+    n_modes : int, optional
+        Sum only the first ``n_modes`` bending modes (the thesis used 1000), an integer in
+        [1, resolution - 3]; the error estimate then also contains the truncation (full
+        minus truncated).
+    resolution : int
+        Galerkin resolution :math:`N`, in [16, 4096].
+    full_output : bool
+        Return a :class:`FluctuationVariance` instead of the variances.
+
+    Returns
+    -------
+    float, ndarray or FluctuationVariance
+        :math:`V(x; \tilde\Sigma)/L^2`, shape of ``x`` (``inf`` only where it exceeds the
+        float range, ``lp_over_L`` below about 1e-306).
     """
     x = require_in_range("x", x, -0.5, 0.5, low_open=False, high_open=False)
-    sigma_tilde = float(require_in_range("sigma_tilde", sigma_tilde, 0.0, 1e6,
-                                         low_open=False, high_open=False))
-    lp_over_L = float(require_positive("lp_over_L", lp_over_L))
+    sig = _sigma_tilde(sigma_tilde)
+    if sig.ndim:
+        raise ParameterTypeError(f"sigma_tilde = {sigma_tilde!r} must be a scalar (valid "
+                                 "range: [0, 1e6]; end_variance is vectorized)")
+    sig_f = float(sig)
+    lp = require_positive("lp_over_L", lp_over_L)
+    if lp.ndim:
+        raise ParameterTypeError(f"lp_over_L = {lp_over_L!r} must be a scalar (valid range: "
+                                 "(0, inf))")
     n = require_integer("resolution", resolution, 16, 4096)
     if n_modes is not None:
         n_modes = require_integer("n_modes", n_modes, 1, n - 3)
-    fine = _variance_kernel(x, sigma_tilde, n, None)
-    coarse = _variance_kernel(x, sigma_tilde, n // 2, None)
+    if not isinstance(full_output, (bool, np.bool_)):
+        raise ParameterTypeError(f"full_output = {full_output!r} is not one of [False, True]")
+    fine = _variance_kernel(x, sig_f, n, None)
+    coarse = _variance_kernel(x, sig_f, n // 2, None)
     full = fine + (fine - coarse) / 7.0
     error = np.abs(fine - coarse) / 7.0
     if n_modes is None:
         kernel = full
     else:
-        kernel = _variance_kernel(x, sigma_tilde, n, n_modes)
+        kernel = _variance_kernel(x, sig_f, n, n_modes)
         error = error + np.abs(full - kernel)
-    variance, error = kernel / lp_over_L, error / lp_over_L
+    with np.errstate(over="ignore"):     # inf only where V itself exceeds the float range
+        variance, error = kernel / float(lp), error / float(lp)
     if not full_output:
         return np.asarray(variance)[()]
     return FluctuationVariance(np.asarray(x), np.asarray(variance), np.asarray(error), n,
                                n_modes)
 
 
-def end_variance(sigma_tilde, lp_over_L, **options):
+def end_variance(sigma_tilde: Any, lp_over_L: float, **options: Any) -> np.ndarray | float:
     r"""Variance of the end fluctuations :math:`V_e = [V(-L/2) + V(L/2)]/2` in units of
-    :math:`L^2` [thesis fig. 2.12-2.13]; by symmetry :math:`V_e = V(L/2)`. At
-    :math:`\tilde\Sigma = 0`, :math:`V_e\,\ell_p/L^3 = 1/105`. Vectorized over
-    ``sigma_tilde``; ``options`` as in :func:`fluctuation_variance`.
+    :math:`L^2` [thesis fig. 2.12-2.13].
+
+    By symmetry :math:`V_e = V(L/2)`. At :math:`\tilde\Sigma = 0`,
+    :math:`V_e\,\ell_p/L^3 = 1/105`.
+
+    Parameters
+    ----------
+    sigma_tilde : array_like
+        Strain rates, in [0, :data:`SIGMA_MAX`] (vectorized).
+    lp_over_L : float
+        Persistence length over length, positive and finite.
+    **options
+        ``n_modes``, ``resolution`` as in :func:`fluctuation_variance`.
+
+    Returns
+    -------
+    float or ndarray
+        :math:`V_e/L^2`, shape of ``sigma_tilde`` (``inf`` where it exceeds the float
+        range).
     """
-    sig = np.asarray(require_in_range("sigma_tilde", sigma_tilde, 0.0, 1e6, low_open=False,
-                                      high_open=False), dtype=float)
+    sig = _sigma_tilde(sigma_tilde)
+    if "full_output" in options:
+        raise ParameterTypeError("full_output is not an option of end_variance (use "
+                                 "fluctuation_variance)")
     ends = np.array([-0.5, 0.5])
-    out = [np.mean(fluctuation_variance(ends, float(s), lp_over_L, **options))
+    out = [np.mean(np.asarray(fluctuation_variance(ends, float(s), lp_over_L, **options)))
            for s in sig.ravel()]
     return np.reshape(out, sig.shape)[()]

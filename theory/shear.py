@@ -13,6 +13,8 @@ The slender-body coefficient is :math:`c = \ln(1/\epsilon^2)` (spheroidal filame
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from theory.parameters import (
@@ -25,7 +27,7 @@ from theory.parameters import (
 __all__ = ["rod_angle", "rod_angular_velocity", "rod_tension"]
 
 
-def rod_angle(t, theta0):
+def rod_angle(t: Any, theta0: Any) -> np.ndarray | float:
     r"""Orientation of a rigid rod in shear flow [thesis eq. 2.30].
 
     The angle obeys :math:`\theta_t = -\sin^2\theta` [thesis eq. 2.29], solved by
@@ -74,7 +76,7 @@ def rod_angle(t, theta0):
     return theta[()]
 
 
-def rod_angular_velocity(theta):
+def rod_angular_velocity(theta: Any) -> np.ndarray | float:
     r"""Angular velocity of a rigid rod in shear flow [thesis eq. 2.29].
 
     .. math:: \frac{\partial\theta}{\partial t} = -\sin^2\theta .
@@ -83,12 +85,17 @@ def rod_angular_velocity(theta):
     ----------
     theta : array_like
         Angle with the flow direction (finite).
+
+    Returns
+    -------
+    float or ndarray
+        :math:`\theta_t`, shape of ``theta``.
     """
     theta = require_finite("theta", theta)
     return (-np.sin(theta) ** 2)[()]
 
 
-def rod_tension(s, theta, mu_bar, epsilon):
+def rod_tension(s: Any, theta: Any, mu_bar: Any, epsilon: Any) -> np.ndarray | float:
     r"""Line tension of a rigid rod in shear flow [thesis eq. 2.28].
 
     .. math:: T(s) = \frac{\bar\mu \sin 2\theta}{8 (c - 1)}\, s (1 - s),
@@ -118,4 +125,6 @@ def rod_tension(s, theta, mu_bar, epsilon):
     theta = require_finite("theta", theta)
     mu_bar = require_positive("mu_bar", mu_bar)
     c = log_slenderness(epsilon)
-    return (mu_bar * np.sin(2.0 * theta) * (s * (1.0 - s)) / (8.0 * (c - 1.0)))[()]
+    # sin 2 theta as 2 sin cos: no overflow of 2 theta for |theta| near the float maximum
+    sin2 = 2.0 * np.sin(theta) * np.cos(theta)
+    return (mu_bar * sin2 * (s * (1.0 - s)) / (8.0 * (c - 1.0)))[()]

@@ -63,30 +63,55 @@ import dataclasses
 import functools
 import math
 import time
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 from scipy import linalg, special
 
-from .parameters import require_choice, require_integer, require_positive
+from .parameters import (
+    ParameterTypeError,
+    require_choice,
+    require_finite,
+    require_in_range,
+    require_integer,
+    require_positive,
+    require_scalar,
+)
 from .suspension import (
-    ALIGNED_GROWTH_RATE,
+    ETA_MAX,
     anisotropy_parameter,
     base_state,
     coefficients,
     isotropic_scales,
 )
+from .suspension_dispersion import ALIGNED_GROWTH_RATE
 
 __all__ = [
     "RESOLVED_TOL",
+    "K_STAR_MAX",
+    "M_RANGE",
+    "UNIT_TOL",
     "SphereGrowthRate",
     "growth_rate",
     "spectrum",
     "operator_matrix",
     "orientation_quadrature",
     "surface_divergence",
+    "fk_quadrature_rule",
+    "clear_cache",
 ]
 
+#: Valid truncation degrees M (cost O(M^6 / 8): 0.05 s at M = 30, about an hour at 200).
 M_RANGE = (2, 200)
+#: Largest normalized wavenumber k* = k / k_m: the wavelength 2 pi / (k* k_m) is then far
+#: below the fiber length, where the continuum theory of chapter 5 has no meaning, and
+#: (k* k_m)^2 / Pe stays far from the float range for moderate Pe.
+K_STAR_MAX = 1e6
+#: Tolerance on |p| - 1 of the unit vectors given to :func:`surface_divergence`.
+UNIT_TOL = 1e-10
+#: Largest node count of :func:`orientation_quadrature` (2 n^2 nodes: 2e6 at the bound).
+QUADRATURE_MAX = 1000
 #: (parity of ell, azimuthal function) of the four decoupled sectors; the first is unstable.
 SECTORS = ((0, "cos"), (0, "sin"), (1, "cos"), (1, "sin"))
 #: An eigenvalue counts as unstable when Re(lambda) > UNSTABLE_TOL * omega_m.
@@ -149,24 +174,42 @@ class _Problem:
     lambda2: float
     lambda3: float
     A: float
+    fk_nodes: int | None = None
 
 
-def _problem(k_star, beta, Pe, epsilon, N, M) -> _Problem:
-    for name, value in (("k_star", k_star), ("beta", beta), ("Pe", Pe), ("N", N)):
-        if np.ndim(value) != 0:
-            raise ValueError(f"{name} = {value!r} must be a scalar (valid range: real numbers)")
-    k_star = float(require_positive("k_star", k_star, allow_zero=True,
-                                    why="the wavenumber is non-negative and finite"))
+def _problem(k_star: Any, beta: Any, Pe: Any, epsilon: Any, N: Any, M: Any) -> _Problem:
+    for name, value in (("k_star", k_star), ("beta", beta), ("Pe", Pe), ("N", N),
+                        ("epsilon", epsilon)):
+        require_scalar(name, value)
+    k_star = float(require_in_range("k_star", k_star, 0.0, K_STAR_MAX, low_open=False,
+                                    high_open=False, why="the normalized wavenumber"))
     beta = float(require_positive("beta", beta, why="the elasto-gravitation number"))
     Pe = float(require_positive("Pe", Pe, why="the Peclet number"))
     N = float(require_positive("N", N, why="the effective volume fraction"))
     M = require_integer("M", M, *M_RANGE, why="spherical-harmonic truncation degree")
     co = coefficients(epsilon)
     omega_m, k_m = isotropic_scales(co.epsilon, N)
+    if not omega_m > 0:
+        raise ValueError(f"N = {N!r} is outside the valid range: the growth-rate scale "
+                         "omega_m = sqrt(N lambda2 / 5) underflows to 0 (N >= 1e-300)")
+    eta = float(anisotropy_parameter(Pe, beta, co.epsilon))
+    if not eta <= ETA_MAX:
+        raise ValueError(f"Pe = {Pe!r}, beta = {beta!r}: the anisotropy eta = A Pe / "
+                         f"(4 lambda3 beta) = {eta:g} is outside the valid range [0, "
+                         f"{ETA_MAX:g}]")
     return _Problem(k=k_star * k_m, k_star=k_star, beta=beta, Pe=Pe, epsilon=co.epsilon, N=N,
-                    M=M, eta=float(anisotropy_parameter(Pe, beta, co.epsilon)),
-                    omega_m=omega_m, lambda1=co.lambda1, lambda2=co.lambda2,
+                    M=M, eta=eta, omega_m=omega_m, lambda1=co.lambda1, lambda2=co.lambda2,
                     lambda3=co.lambda3, A=co.A)
+
+
+def _require_finite_matrix(L: np.ndarray, P: _Problem) -> np.ndarray:
+    """``L`` if all its entries are finite; otherwise ``ValueError`` naming the parameters."""
+    if not np.all(np.isfinite(L)):
+        raise ValueError(f"k_star = {P.k_star!r}, beta = {P.beta!r}, Pe = {P.Pe!r}, "
+                         f"N = {P.N!r}: the entries of eq. 5.25's matrix, A/beta, "
+                         "lambda3/Pe, (k_star k_m)^2/Pe and N, exceed the float range "
+                         "(valid range: each below ~1e300)")
+    return L
 
 
 # ----------------------------------------------------------------------------------------
@@ -184,19 +227,29 @@ def _product_rule(n_u, n_f, half_width=1.0):
     return nodes, weights
 
 
-def orientation_quadrature(n):
+def orientation_quadrature(n: int) -> tuple[np.ndarray, np.ndarray]:
     r"""Product rule on the unit sphere: Gauss-Legendre(``n``) in :math:`u = \cos\theta` times
     the trapezoidal rule with ``2n`` points in :math:`\varphi` [thesis appendix E].
 
-    Returns ``(nodes, weights)``, nodes of shape ``(2 n^2, 3)`` (unit vectors
-    :math:`\boldsymbol p`) and weights summing to :math:`4\pi`; exact for polynomials in
-    :math:`\boldsymbol p` of degree :math:`\le 2n - 1`.
+    Exact for polynomials in :math:`\boldsymbol p` of degree :math:`\le 2n - 1`.
+
+    Parameters
+    ----------
+    n : int
+        Number of Gauss-Legendre nodes, in [1, 1000].
+
+    Returns
+    -------
+    nodes : ndarray
+        Shape ``(2 n^2, 3)``: unit vectors :math:`\boldsymbol p`.
+    weights : ndarray
+        Shape ``(2 n^2,)``, summing to :math:`4\pi`.
     """
-    n = require_integer("n", n, 1, 10_000, why="number of Gauss-Legendre nodes")
+    n = require_integer("n", n, 1, QUADRATURE_MAX, why="number of Gauss-Legendre nodes")
     return _product_rule(n, 2 * n)
 
 
-def surface_divergence(jacobian, p):
+def surface_divergence(jacobian: Callable[[np.ndarray], Any], p: Any) -> np.ndarray:
     r"""Orientational divergence :math:`\nabla_p\cdot\boldsymbol w
     = \mathrm{tr}[(\boldsymbol I - \boldsymbol{pp})\cdot\nabla\boldsymbol w]` [thesis app. F].
 
@@ -209,9 +262,35 @@ def surface_divergence(jacobian, p):
     divergence theorem (F.4) reads
     :math:`\int_\Omega\nabla_p\cdot\boldsymbol w\,d\boldsymbol p
     = 2\int_\Omega\boldsymbol p\cdot\boldsymbol w\,d\boldsymbol p`.
+
+    Parameters
+    ----------
+    jacobian : callable
+        ``jacobian(p)`` returns finite real Jacobians of shape ``(n, 3, 3)``.
+    p : array_like
+        Unit vectors, shape ``(n, 3)``, :math:`||\boldsymbol p| - 1| \le` ``UNIT_TOL``.
+
+    Returns
+    -------
+    ndarray
+        :math:`\nabla_p\cdot\boldsymbol w` at each ``p``, shape ``(n,)``.
     """
-    p = np.asarray(p, dtype=float)
-    J = np.asarray(jacobian(p), dtype=float)
+    if not callable(jacobian):
+        raise ParameterTypeError(f"jacobian = {jacobian!r} is not callable (valid: a "
+                                 "function of p returning (n, 3, 3) Jacobians)")
+    p = require_finite("p", p)
+    if p.ndim != 2 or p.shape[1] != 3:
+        raise ValueError(f"p has shape {p.shape}, outside the valid range: (n, 3) unit "
+                         "vectors")
+    off = np.abs(np.linalg.norm(p, axis=1) - 1.0)
+    if np.any(off > UNIT_TOL):
+        i = int(np.argmax(off))
+        raise ValueError(f"p[{i}] = {p[i].tolist()!r} has norm {1.0 + float(off[i]):.17g}, "
+                         f"outside the valid range: unit vectors (|p| - 1 within {UNIT_TOL:g})")
+    J = require_finite("jacobian(p)", jacobian(p))
+    if J.shape != (p.shape[0], 3, 3):
+        raise ValueError(f"jacobian(p) has shape {J.shape}, outside the valid range: "
+                         f"{(p.shape[0], 3, 3)}")
     return np.einsum("nii->n", J) - np.einsum("ni,nij,nj->n", p, J, p)
 
 
@@ -234,8 +313,20 @@ def _sector_basis(M, parity, trig):
     return ls, ms
 
 
+def clear_cache() -> None:
+    """Forget the cached parameter-independent Gram matrices (per truncation ``M``).
+
+    For timing a cold start; results do not depend on the cache.
+
+    Returns
+    -------
+    None
+    """
+    _sector_structure.cache_clear()
+
+
 @functools.lru_cache(maxsize=16)
-def _sector_structure(M, parity, trig):
+def _sector_structure(M: int, parity: int, trig: str) -> dict[str, np.ndarray]:
     """Parameter-independent pieces of one sector matrix (read-only arrays)."""
     ls, ms = _sector_basis(M, parity, trig)
     u, w = np.polynomial.legendre.leggauss(M + 4)
@@ -270,47 +361,81 @@ def _sector_structure(M, parity, trig):
     return out
 
 
-def _fk_rule(M, eta):
-    """(n_u, half_width) of the Gauss-Legendre rule for F_k: exp(-2 eta u^2) times a
-    polynomial of degree <= M + 4; the tail beyond |u| = 9/sqrt(2 eta) is below e^-81."""
-    return M + 64, (min(1.0, 9.0 / math.sqrt(2.0 * eta)) if eta > 0 else 1.0)
+def fk_quadrature_rule(M: int, eta: float, fk_nodes: int | None = None) -> tuple[int, float]:
+    r"""The Gauss-Legendre rule for the :math:`F_k` column [thesis eq. 5.26].
+
+    The integrand is :math:`e^{-2\eta u^2}` times a polynomial of degree :math:`\le M + 4`;
+    the tail beyond :math:`|u| = 9/\sqrt{2\eta}` is below :math:`e^{-81}`.
+
+    Parameters
+    ----------
+    M : int
+        Truncation degree, in ``M_RANGE`` (or up to 6 above it: the error estimate of
+        :func:`growth_rate` solves at ``M + 6``).
+    eta : float
+        Anisotropy of the base state, in [0, ``ETA_MAX``].
+    fk_nodes : int, optional
+        Node count, in [M + 4, 10000] (default ``M + 64``).
+
+    Returns
+    -------
+    n_u : int
+        Number of nodes.
+    half_width : float
+        The rule covers :math:`|u| \le` ``half_width`` :math:`= \min(1, 9/\sqrt{2\eta})`.
+    """
+    M = require_integer("M", M, M_RANGE[0], M_RANGE[1] + 6)
+    eta = float(require_in_range("eta", eta, 0.0, ETA_MAX, low_open=False, high_open=False))
+    n_u = M + 64 if fk_nodes is None else require_integer("fk_nodes", fk_nodes, M + 4, 10_000)
+    return n_u, (min(1.0, 9.0 / math.sqrt(2.0 * eta)) if eta > 0 else 1.0)
 
 
-def _fk_profile(u, eta):
+def _fk_profile(u: np.ndarray, eta: float) -> np.ndarray:
     """k F_k / (N cos phi) = Psi0 u sqrt(1 - u^2) (3 + 4 eta (1 - u^2)) [thesis eq. 5.26]."""
     return (base_state(np.arccos(u), eta) * u * np.sqrt(1.0 - u * u)
             * (3.0 + 4.0 * eta * (1.0 - u * u)))
 
 
-def _sector_matrix(P: _Problem, parity, trig):
+def _sector_matrix(P: _Problem, parity: int, trig: str) -> np.ndarray:
     S = _sector_structure(P.M, parity, trig)
-    k2 = P.k * P.k
-    L = (-(P.A / P.beta) * S["flex"] - (P.lambda2 * k2 / P.Pe) * S["aniso"]
-         + P.lambda2 * (S["adv_eo"] - k2 * S["adv_oe"]))
-    L[np.diag_indices_from(L)] -= (P.lambda1 * k2 + P.lambda3 * S["lap"]) / P.Pe
-    if parity == 0 and trig == "cos":
-        # column of B_00 = 1/sqrt(4 pi): c[B_00] = sqrt(4 pi) (E.6); rows m = 1 only.
-        rows = np.flatnonzero(S["ms"] == 1)
-        n_u, half_width = _fk_rule(P.M, P.eta)
-        x, wx = np.polynomial.legendre.leggauss(n_u)
-        u, w = half_width * x, half_width * wx
-        theta = _theta(S["ls"][rows], 1, u)
-        L[rows, 0] += (P.N * math.sqrt(4.0 * np.pi) * np.pi * math.sqrt(2.0)
-                       * (theta @ (w * _fk_profile(u, P.eta))))
-    return L
+    with np.errstate(over="ignore", invalid="ignore"):     # checked below
+        k2 = P.k * P.k
+        L = (-(P.A / P.beta) * S["flex"] - (P.lambda2 * k2 / P.Pe) * S["aniso"]
+             + P.lambda2 * (S["adv_eo"] - k2 * S["adv_oe"]))
+        L[np.diag_indices_from(L)] -= (P.lambda1 * k2 + P.lambda3 * S["lap"]) / P.Pe
+        if parity == 0 and trig == "cos":
+            # column of B_00 = 1/sqrt(4 pi): c[B_00] = sqrt(4 pi) (E.6); rows m = 1 only.
+            rows = np.flatnonzero(S["ms"] == 1)
+            n_u, half_width = fk_quadrature_rule(P.M, P.eta, P.fk_nodes)
+            x, wx = np.polynomial.legendre.leggauss(n_u)
+            u, w = half_width * x, half_width * wx
+            theta = _theta(S["ls"][rows], 1, u)
+            L[rows, 0] += (P.N * math.sqrt(4.0 * np.pi) * np.pi * math.sqrt(2.0)
+                           * (theta @ (w * _fk_profile(u, P.eta))))
+    return _require_finite_matrix(L, P)
 
 
-def _eigvals(L):
-    return linalg.eigvals(L, overwrite_a=True, check_finite=False)
+def _eigvals(L: np.ndarray, P: _Problem) -> np.ndarray:
+    """Eigenvalues of the finite matrix ``L``, checked finite."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        lam = linalg.eigvals(L, overwrite_a=True, check_finite=False)
+    return _require_finite_matrix(lam, P)
 
 
-def _normalized(lam, omega_m):
-    om = 1j * np.asarray(lam) / omega_m
+def _normalized(lam: np.ndarray, P: _Problem) -> np.ndarray:
+    with np.errstate(over="ignore", invalid="ignore"):
+        om = 1j * np.asarray(lam) / P.omega_m
+    om = _require_finite_matrix(om, P)
     return om[np.lexsort((-om.real, -om.imag))]
 
 
-def _complex_matrix(P: _Problem):
+def _complex_matrix(P: _Problem) -> np.ndarray:
     """Brute-force (M+1)^2 Galerkin matrix in the complex basis Y_l^m, no symmetry used."""
+    with np.errstate(over="ignore", invalid="ignore"):     # checked by _complex_entries
+        return _complex_entries(P)
+
+
+def _complex_entries(P: _Problem) -> np.ndarray:
     M, k = P.M, P.k
     ls = np.array([l for l in range(M + 1) for m in range(-l, l + 1)])
     ms = np.array([m for l in range(M + 1) for m in range(-l, l + 1)])
@@ -325,20 +450,22 @@ def _complex_matrix(P: _Problem):
           - (P.A / (2 * P.beta)) * np.sin(2 * t) * dY[..., 0])
     L = (Y.conj() * w) @ LY.T
     c = Y @ w                                                   # c[Y_l^m] by quadrature
-    n_F, half_width = _fk_rule(M, P.eta)
+    n_F, half_width = fk_quadrature_rule(M, P.eta, P.fk_nodes)
     nF, wF = _product_rule(n_F, 2 * M + 8, half_width)
     tF = np.arccos(np.clip(nF[:, 2], -1.0, 1.0))
     fF = np.mod(np.arctan2(nF[:, 1], nF[:, 0]), 2.0 * np.pi)
     YF = special.sph_harm_y(ls[:, None], ms[:, None], tF, fF)
     Fk = (P.N / k) * _fk_profile(np.cos(tF), P.eta) * np.cos(fF)
     L -= 1j * np.outer((YF.conj() * wF) @ Fk, c)
-    return L
+    return _require_finite_matrix(L, P)
 
 
 # ----------------------------------------------------------------------------------------
 # public API
 # ----------------------------------------------------------------------------------------
-def operator_matrix(k_star, beta, Pe, epsilon=0.01, N=1.0, M=30, *, basis="sector"):
+def operator_matrix(k_star: float, beta: float, Pe: float, epsilon: float = 0.01,
+                    N: float = 1.0, M: int = 30, *, basis: str = "sector",
+                    fk_nodes: int | None = None) -> np.ndarray:
     r"""Galerkin matrix whose eigenvalues are :math:`\lambda = -\mathrm i\omega` of eq. 5.25
     [thesis eq. 5.25-5.27, E.5].
 
@@ -351,9 +478,37 @@ def operator_matrix(k_star, beta, Pe, epsilon=0.01, N=1.0, M=30, *, basis="secto
     ``m = -l..l``, by brute-force product quadrature (:math:`\partial_\theta` from
     ``sph_harm_y(diff_n=1)``, :math:`c` by quadrature), without symmetry or rescaling: it
     needs ``k_star > 0`` and is meant as an independent check.
+
+    Parameters
+    ----------
+    k_star : float
+        Normalized wavenumber :math:`k/k_m`, in [0, :data:`K_STAR_MAX`] (``basis="complex"``:
+        positive).
+    beta : float
+        Elasto-gravitation number, positive and finite.
+    Pe : float
+        Peclet number, positive and finite (with ``beta``: :math:`\eta \le 10^{300}`).
+    epsilon : float
+        Aspect ratio (as in :func:`theory.suspension.coefficients`).
+    N : float
+        Effective volume fraction, in (0, 1e300].
+    M : int
+        Truncation degree, in :data:`M_RANGE`.
+    basis : {"sector", "complex"}
+        Which matrix.
+    fk_nodes : int, optional
+        Gauss-Legendre nodes of the :math:`F_k` column (:func:`fk_quadrature_rule`).
+
+    Returns
+    -------
+    ndarray
+        Real (sector) or complex matrix; ``ValueError`` if its entries exceed the float
+        range.
     """
     require_choice("basis", basis, ("sector", "complex"))
-    P = _problem(k_star, beta, Pe, epsilon, N, M)
+    P = dataclasses.replace(_problem(k_star, beta, Pe, epsilon, N, M), fk_nodes=fk_nodes)
+    if fk_nodes is not None:
+        fk_quadrature_rule(P.M, P.eta, fk_nodes)
     if basis == "sector":
         return _sector_matrix(P, *SECTORS[0])
     if P.k_star == 0.0:
@@ -362,42 +517,67 @@ def operator_matrix(k_star, beta, Pe, epsilon=0.01, N=1.0, M=30, *, basis="secto
     return _complex_matrix(P)
 
 
-def spectrum(k_star, beta, Pe, epsilon=0.01, N=1.0, M=30, *, sectors="unstable"):
+def spectrum(k_star: float, beta: float, Pe: float, epsilon: float = 0.01, N: float = 1.0,
+             M: int = 30, *, sectors: str = "unstable") -> np.ndarray:
     r"""Normalized complex frequencies :math:`\omega/\omega_m = \mathrm i\lambda/\omega_m` of
     the truncated eq. 5.25, sorted by decreasing imaginary part (growth rate)
     [thesis eq. 5.25, E.5].
 
-    ``sectors="unstable"``: the even-:math:`\ell` cosine sector (the one with
-    :math:`c[\psi]\ne 0`); ``"all"``: the full :math:`(M+1)^2` spectrum, the union of the
-    four parity sectors.
+    Parameters
+    ----------
+    k_star, beta, Pe, epsilon, N, M
+        As in :func:`operator_matrix`.
+    sectors : {"unstable", "all"}
+        ``"unstable"``: the even-:math:`\ell` cosine sector (the one with
+        :math:`c[\psi]\ne 0`); ``"all"``: the full :math:`(M+1)^2` spectrum, the union of
+        the four parity sectors.
+
+    Returns
+    -------
+    ndarray
+        Complex :math:`\omega/\omega_m`, imaginary part (growth rate) decreasing.
     """
     require_choice("sectors", sectors, ("unstable", "all"))
     P = _problem(k_star, beta, Pe, epsilon, N, M)
     chosen = SECTORS[:1] if sectors == "unstable" else SECTORS
-    lam = np.concatenate([_eigvals(_sector_matrix(P, *sec)) for sec in chosen])
-    return _normalized(lam, P.omega_m)
+    lam = np.concatenate([_eigvals(_sector_matrix(P, *sec), P) for sec in chosen])
+    return _normalized(lam, P)
 
 
-def growth_rate(k_star, beta, Pe, epsilon=0.01, N=1.0, M=30, *, full_output=False):
+def growth_rate(k_star: float, beta: float, Pe: float, epsilon: float = 0.01,
+                N: float = 1.0, M: int = 30, *,
+                full_output: bool = False) -> float | SphereGrowthRate:
     r"""Normalized growth rate :math:`\sigma = \max\mathrm{Re}\,\lambda/\omega_m` of the most
     unstable mode [thesis eq. 5.25, 5.30, fig. 5.2-5.3] (negative when nothing grows).
 
-    With ``full_output=True`` returns a :class:`SphereGrowthRate`, which also solves at
-    truncation ``M + 6`` (``error_estimate``) and the three stable sectors (``n_unstable``).
-    Scalar inputs only: ``k_star >= 0``, ``beta``, ``Pe``, ``N > 0`` finite, ``M`` an
-    integer in [2, 200], ``epsilon`` as in :func:`theory.suspension.coefficients`.
     The plain float is the most unstable eigenvalue at truncation ``M`` as it is; check
     ``full_output=True``'s ``resolved`` before trusting it at large eta or large ``k_star``.
+
+    Parameters
+    ----------
+    k_star, beta, Pe, epsilon, N, M
+        As in :func:`operator_matrix` (scalars).
+    full_output : bool
+        Return a :class:`SphereGrowthRate`, which also solves at truncation ``M + 6``
+        (``error_estimate``) and the three stable sectors (``n_unstable``).
+
+    Returns
+    -------
+    float or SphereGrowthRate
+        :math:`\sigma`.
     """
+    if not isinstance(full_output, (bool, np.bool_)):
+        raise ParameterTypeError(f"full_output = {full_output!r} is not one of [False, True]")
     start = time.perf_counter()
     P = _problem(k_star, beta, Pe, epsilon, N, M)
-    om = _normalized(_eigvals(_sector_matrix(P, *SECTORS[0])), P.omega_m)
+    om = _normalized(_eigvals(_sector_matrix(P, *SECTORS[0]), P), P)
     sigma = float(om[0].imag)
     if not full_output:
         return sigma
     P6 = dataclasses.replace(P, M=P.M + 6)
-    sigma6 = float(np.max(_eigvals(_sector_matrix(P6, *SECTORS[0])).real) / P.omega_m)
-    others = np.concatenate([_eigvals(_sector_matrix(P, *sec)) for sec in SECTORS[1:]])
+    sigma6 = float(np.max(_normalized(_eigvals(_sector_matrix(P6, *SECTORS[0]), P6),
+                                      P6).imag))
+    others = np.concatenate([_eigvals(_sector_matrix(P, *sec), P) for sec in SECTORS[1:]])
     n_unstable = int(np.sum(om.imag > UNSTABLE_TOL)
                      + np.sum(others.real > UNSTABLE_TOL * P.omega_m))
     return SphereGrowthRate(sigma=sigma, frequency=complex(om[0]),

@@ -49,14 +49,17 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
-from scipy.special import erfc, erfcx, ive, kve
+from scipy.special import erfc, erfcx, ive, kve, roots_legendre
 
 from theory.parameters import require_finite, require_in_range, require_positive
 
 __all__ = [
     "LandauConstants",
+    "LANDAU_EPSILON_RANGE",
+    "MAX_QUADRATURE_NODES",
     "landau_constants",
     "reduced_flow_distance",
     "log_normalization",
@@ -86,7 +89,7 @@ _LOG_HALF_SQRT_PI = math.log(0.5 * math.sqrt(math.pi))
 _LOG_BESSEL_PLUS = math.log(math.pi / (4.0 * math.sqrt(2.0)))
 
 
-def _validate(m, gamma, omega, sigma):
+def _validate(m: Any, gamma: Any, omega: Any, sigma: Any) -> list[np.ndarray]:
     m = require_finite("m", m)
     gamma = require_positive("gamma", gamma)
     omega = require_positive("omega", omega)
@@ -141,12 +144,24 @@ def _log_norm_scaled(kappa):
     return out
 
 
-def reduced_flow_distance(m, gamma, omega, sigma):
+def reduced_flow_distance(m: Any, gamma: Any, omega: Any, sigma: Any) -> np.ndarray | float:
     r"""The single group of the stationary problem, :math:`\kappa = m\gamma/\sqrt{\omega\sigma}`.
 
     :math:`\kappa \gg 1`: deterministic pitchfork; :math:`\kappa \ll -1`: half-Gaussian
     around :math:`a = 0`; :math:`|\kappa| \lesssim 1`: the thermally rounded threshold.
-    Raises ``ValueError`` if :math:`|\kappa|` exceeds the float range.
+
+    Parameters
+    ----------
+    m : array_like
+        Distance from the threshold, :math:`\bar\mu - \bar\mu_{cr}`, any finite sign.
+    gamma, omega, sigma : array_like
+        Positive finite coefficients of eq. 2.48 (broadcast with ``m``).
+
+    Returns
+    -------
+    float or ndarray
+        :math:`\kappa`; ``ValueError`` (naming ``m``) if :math:`|\kappa|` exceeds the
+        float range.
     """
     m, gamma, omega, sigma = _validate(m, gamma, omega, sigma)
     out = np.zeros(m.shape)
@@ -160,7 +175,7 @@ def reduced_flow_distance(m, gamma, omega, sigma):
     return out[()]
 
 
-def log_normalization(m, gamma, omega, sigma):
+def log_normalization(m: Any, gamma: Any, omega: Any, sigma: Any) -> np.ndarray | float:
     r"""Logarithm of the normalization :math:`N` of :math:`\psi_S` [thesis eq. 2.50].
 
     .. math:: N = \int_0^\infty \exp\Big[\frac{m\gamma a^2 - \omega a^4}{\sigma}\Big] da
@@ -169,6 +184,18 @@ def log_normalization(m, gamma, omega, sigma):
     with :math:`\tilde N` in closed form (module docstring); :math:`N` itself overflows
     (as :math:`e^{\kappa^2/4}`) for :math:`\kappa \gtrsim 53`, its logarithm does not
     (valid for :math:`|\kappa| \le 10^{150}`).
+
+    Parameters
+    ----------
+    m : array_like
+        Distance from the threshold, :math:`\bar\mu - \bar\mu_{cr}`, any finite sign.
+    gamma, omega, sigma : array_like
+        Positive finite coefficients of eq. 2.48 (broadcast with ``m``).
+
+    Returns
+    -------
+    float or ndarray
+        :math:`\ln N`.
     """
     m, gamma, omega, sigma = _validate(m, gamma, omega, sigma)
     kappa = np.asarray(reduced_flow_distance(m, gamma, omega, sigma), dtype=float)
@@ -180,15 +207,29 @@ def log_normalization(m, gamma, omega, sigma):
     return out[()]
 
 
-def log_amplitude_density(a, m, gamma, omega, sigma):
+def log_amplitude_density(a: Any, m: Any, gamma: Any, omega: Any,
+                          sigma: Any) -> np.ndarray | float:
     r"""Logarithm of the stationary amplitude density :math:`\psi_S(a)` [thesis eq. 2.50].
 
     Evaluated as :math:`\ln\psi_S = \tfrac14\ln q + E - [\ln\tilde N - \kappa_+^2/4]` with
     :math:`b = q^{1/4}a`, :math:`E = -(b^2 - \kappa/2)^2` for :math:`\kappa > 0` (no
     cancellation of the two large terms) and :math:`E = \kappa b^2 - b^4` otherwise.
     ``a`` must be in :math:`[0, \infty)` (the support of :math:`\psi_S`; negative values
-    raise ``ValueError``). ``-inf`` where the density underflows. Requires
-    :math:`|\kappa| \le 10^{150}`.
+    raise ``ValueError``). Requires :math:`|\kappa| \le 10^{150}`.
+
+    Parameters
+    ----------
+    a : array_like
+        Amplitude, finite, :math:`a \ge 0`.
+    m : array_like
+        Distance from the threshold, any finite sign.
+    gamma, omega, sigma : array_like
+        Positive finite coefficients of eq. 2.48.
+
+    Returns
+    -------
+    float or ndarray
+        :math:`\ln\psi_S(a)` (very negative, not ``-inf``, where the density underflows).
     """
     a = require_in_range("a", a, 0.0, math.inf, low_open=False,
                          why="psi_S lives on a >= 0")
@@ -200,6 +241,7 @@ def log_amplitude_density(a, m, gamma, omega, sigma):
     a, kappa, omega, sigma = np.broadcast_arrays(a, kappa, omega, sigma)
     log_q4 = 0.25 * (np.log(omega) - np.log(sigma))
     # b = q^{1/4} a, clipped at 1e75 where the density has long underflowed (|kappa| <= 1e150)
+    # (|log_q4| <= 0.25 (745 + 710) < 364, so neither factor overflows)
     b = np.minimum(a, 1e75 * np.exp(-log_q4)) * np.exp(log_q4)
     b2 = b * b
     expo = np.where(kappa > 0, -(b2 - 0.5 * kappa) ** 2, -b2 * (b2 - kappa))
@@ -207,7 +249,8 @@ def log_amplitude_density(a, m, gamma, omega, sigma):
     return (log_q4 + expo - lognorm)[()]
 
 
-def amplitude_density(a, m, gamma, omega, sigma):
+def amplitude_density(a: Any, m: Any, gamma: Any, omega: Any,
+                      sigma: Any) -> np.ndarray | float:
     r"""Stationary density of the buckling amplitude :math:`a \ge 0` [thesis eq. 2.50].
 
     .. math:: \psi_S(a; m, \gamma, \omega, \sigma) = \frac{1}{N}
@@ -227,11 +270,16 @@ def amplitude_density(a, m, gamma, omega, sigma):
         Distance from the threshold, :math:`\bar\mu - \bar\mu_{cr}`, any finite sign.
     gamma, omega, sigma : array_like
         Positive coefficients of eq. 2.48.
+
+    Returns
+    -------
+    float or ndarray
+        :math:`\psi_S(a)` (0 where it underflows).
     """
     return np.exp(log_amplitude_density(a, m, gamma, omega, sigma))[()]
 
 
-def mean_amplitude(m, gamma, omega, sigma):
+def mean_amplitude(m: Any, gamma: Any, omega: Any, sigma: Any) -> np.ndarray | float:
     r"""Mean buckling amplitude :math:`\langle a\rangle = \int_0^\infty a\psi_S\,da`
     [thesis eqs. 2.51-2.52].
 
@@ -247,6 +295,19 @@ def mean_amplitude(m, gamma, omega, sigma):
     :func:`pitchfork_amplitude` :math:`\times(1 - \tfrac34\kappa^{-2})`;
     :math:`\kappa \to -\infty` gives :math:`\sqrt{\sigma/(\pi\gamma|m|)}`.
     Accurate to about :math:`10^{-14}` relative for any finite parameters.
+
+    Parameters
+    ----------
+    m : array_like
+        Distance from the threshold, :math:`\bar\mu - \bar\mu_{cr}`, any finite sign.
+    gamma, omega, sigma : array_like
+        Positive finite coefficients of eq. 2.48 (broadcast with ``m``).
+
+    Returns
+    -------
+    float or ndarray
+        :math:`\langle a\rangle`; ``ValueError`` (naming ``m``) where it exceeds the
+        float range.
     """
     m, gamma, omega, sigma = _validate(m, gamma, omega, sigma)
     shape = m.shape
@@ -290,7 +351,7 @@ def mean_amplitude(m, gamma, omega, sigma):
     return out.reshape(shape)[()]
 
 
-def mean_amplitude_at_threshold(omega, sigma):
+def mean_amplitude_at_threshold(omega: Any, sigma: Any) -> np.ndarray | float:
     r"""Mean amplitude at the deterministic threshold :math:`m = 0` [thesis eq. 2.51, m -> 0].
 
     .. math:: \langle a\rangle_{m=0} = \frac{\sqrt\pi}{4\,\Gamma(5/4)}
@@ -298,6 +359,16 @@ def mean_amplitude_at_threshold(omega, sigma):
               \approx 0.5000\,(\sigma/\omega)^{1/4},
 
     the :math:`\sigma^{1/4}` rounding of the pitchfork (independent of :math:`\gamma`).
+
+    Parameters
+    ----------
+    omega, sigma : array_like
+        Positive finite coefficients of eq. 2.48.
+
+    Returns
+    -------
+    float or ndarray
+        :math:`\langle a\rangle_{m=0}`.
     """
     omega = require_positive("omega", omega)
     sigma = require_positive("sigma", sigma)
@@ -305,10 +376,22 @@ def mean_amplitude_at_threshold(omega, sigma):
     return (c * np.exp(0.25 * (np.log(sigma) - np.log(omega))))[()]
 
 
-def pitchfork_amplitude(m, gamma, omega):
+def pitchfork_amplitude(m: Any, gamma: Any, omega: Any) -> np.ndarray | float:
     r"""Deterministic (:math:`\sigma = 0`) branch of eq. 2.48 [thesis section 2.6.2].
 
     .. math:: a = \sqrt{\frac{\gamma m}{2\omega}} \ (m > 0), \qquad a = 0 \ (m \le 0).
+
+    Parameters
+    ----------
+    m : array_like
+        Distance from the threshold, any finite sign.
+    gamma, omega : array_like
+        Positive finite coefficients of eq. 2.48.
+
+    Returns
+    -------
+    float or ndarray
+        :math:`a`; ``ValueError`` (naming ``m``) where it exceeds the float range.
     """
     m = require_finite("m", m)
     gamma = require_positive("gamma", gamma)
@@ -316,7 +399,7 @@ def pitchfork_amplitude(m, gamma, omega):
     m, gamma, omega = np.broadcast_arrays(m, gamma, omega)
     out = np.zeros(m.shape)
     pos = m > 0
-    log_a = 0.5 * (np.log(m[pos]) + np.log(gamma[pos]) - np.log(2.0 * omega[pos]))
+    log_a = 0.5 * (np.log(m[pos]) + np.log(gamma[pos]) - math.log(2.0) - np.log(omega[pos]))
     if np.any(log_a > 709.0):
         raise ValueError(f"m = {m[pos][np.argmax(log_a)]!r}: sqrt(gamma m / 2 omega) exceeds "
                          "the float range (valid range: gamma m / 2 omega < 1e616)")
@@ -325,9 +408,36 @@ def pitchfork_amplitude(m, gamma, omega):
 
 
 # -- the constants of eq. 2.48 from the first buckling mode --------------------------------
+#: Valid aspect ratios of :func:`landau_constants`: omega = lambda2 A2 / 2 > 0 needs
+#: lambda2 = c - 3 > 0, i.e. epsilon < e^{-3/2} = 0.2231.
+LANDAU_EPSILON_RANGE = (0.0, math.exp(-1.5))
+#: Largest Gauss-Legendre node count of :func:`landau_constants` (any count above twice
+#: the mode's degree already integrates exactly).
+MAX_QUADRATURE_NODES = 4096
+
+
 @dataclass(frozen=True)
 class LandauConstants:
-    """Constants of the amplitude equation (2.48) and the integrals they come from."""
+    """Constants of the amplitude equation (2.48) and the integrals they come from.
+
+    Attributes
+    ----------
+    mu_cr : float
+        First buckling threshold :math:`\\bar\\mu_{cr}` [thesis eq. 2.46].
+    A1, A2 : float
+        The projections :math:`A_1 = \\int\\phi\\phi_{ssss}`,
+        :math:`A_2 = \\int\\phi\\phi_s^2\\phi_{ssss}`.
+    gamma, omega, sigma : float
+        Linear growth coefficient, cubic saturation and noise strength of eq. 2.48.
+    epsilon, lp_over_L : float
+        The inputs.
+    resolution : int
+        Galerkin resolution of the buckling mode.
+    error : float
+        Relative drift of :math:`\\bar\\mu_{cr}` between resolutions (eigen solver).
+    quadrature_nodes : int
+        Gauss-Legendre nodes used for :math:`A_1, A_2`.
+    """
 
     mu_cr: float
     A1: float
@@ -338,10 +448,12 @@ class LandauConstants:
     epsilon: float
     lp_over_L: float
     resolution: int
-    error: float        # relative drift of mu_cr between resolutions (eigen solver)
+    error: float
+    quadrature_nodes: int
 
 
-def landau_constants(epsilon=0.01, lp_over_L=10.0, *, quadrature_nodes=200):
+def landau_constants(epsilon: float = 0.01, lp_over_L: float = 10.0, *,
+                     quadrature_nodes: int | None = None) -> LandauConstants:
     r"""The constants of the amplitude equation [thesis eq. 2.48] from the first buckling
     mode :math:`\phi` of eq. 2.46 (:func:`theory.eigen.buckling_modes`).
 
@@ -357,17 +469,49 @@ def landau_constants(epsilon=0.01, lp_over_L=10.0, *, quadrature_nodes=200):
     :math:`\lambda_1\phi_{ssss} = \bar\mu_{cr}\mathcal L[\phi]`, the fourth derivative is
     evaluated as :math:`(\bar\mu_{cr}/\lambda_1)\mathcal L[\phi]` (lower derivatives of
     the spectral mode, no loss of accuracy), so :math:`\gamma = \int\phi\,\mathcal L[\phi]`.
-    Gauss–Legendre quadrature with ``quadrature_nodes`` nodes integrates the polynomial
-    mode exactly when the node count exceeds twice its degree.
+    The mode is a polynomial of degree :math:`d` (the Galerkin resolution minus one), so
+    the integrand of :math:`A_2` has degree :math:`4d - 2` and Gauss–Legendre quadrature
+    with :math:`n \ge 2d` nodes integrates it exactly; that is the default.
+
+    Parameters
+    ----------
+    epsilon : float
+        Aspect ratio, in :math:`(0, e^{-3/2}) = (0, 0.2231)`: :math:`\omega > 0` needs
+        :math:`\lambda_2 = c - 3 > 0`.
+    lp_over_L : float
+        Persistence length over filament length, positive and finite.
+    quadrature_nodes : int, optional
+        Gauss–Legendre node count, an integer in :math:`[2d, 4096]` (default :math:`2d`,
+        exact; more nodes give the same values to rounding).
+
+    Returns
+    -------
+    LandauConstants
+        :math:`\gamma, \omega, \sigma`, the integrals and the mode's resolution
+        (:math:`\sigma` is ``inf`` where :math:`2\lambda_1/(\ell_p/L)` exceeds the float
+        range, ``lp_over_L`` below about 1e-306).
     """
     from theory.eigen import buckling_modes
-    from theory.parameters import Slenderness
+    from theory.parameters import Slenderness, require_integer
 
+    require_in_range("epsilon", epsilon, *LANDAU_EPSILON_RANGE,
+                     why="omega = lambda2 A2 / 2 > 0 needs lambda2 = ln(1/epsilon^2) - 3 > 0")
     sl = Slenderness(epsilon)
-    lp_over_L = require_positive("lp_over_L", lp_over_L)
+    lp_over_L = float(require_positive("lp_over_L", lp_over_L))
+    if quadrature_nodes is not None:
+        require_integer("quadrature_nodes", quadrature_nodes, 2, MAX_QUADRATURE_NODES)
     result = buckling_modes(sl.epsilon, n_modes=1)
+    degree = result.resolution - 1                # the Galerkin mode is a polynomial
+    exact = 2 * degree                            # Gauss-Legendre: exact to 4 d - 1 >= 4 d - 2
+    if quadrature_nodes is None:
+        nodes = exact
+    else:
+        nodes = require_integer("quadrature_nodes", quadrature_nodes, exact,
+                                MAX_QUADRATURE_NODES,
+                                why=f"the integrand has degree {4 * degree - 2}; Gauss-"
+                                    f"Legendre needs {exact} nodes to integrate it exactly")
     mu_cr = float(result.eigenvalues[0])
-    x, w = np.polynomial.legendre.leggauss(int(quadrature_nodes))
+    x, w = roots_legendre(nodes)
     s, w = 0.5 * x, 0.5 * w
     phi, phi_s, phi_ss = (result.mode(0, s, d) for d in range(3))
     ratio = sl.lambda1 / (sl.lambda1 + sl.lambda2)
@@ -375,7 +519,10 @@ def landau_constants(epsilon=0.01, lp_over_L=10.0, *, quadrature_nodes=200):
     phi_ssss = mu_cr / sl.lambda1 * operator
     A1 = float(w @ (phi * phi_ssss))
     A2 = float(w @ (phi * phi_s**2 * phi_ssss))
+    with np.errstate(over="ignore"):
+        sigma = float(np.float64(2.0 * sl.lambda1) / np.float64(lp_over_L))
     return LandauConstants(mu_cr=mu_cr, A1=A1, A2=A2, gamma=sl.lambda1 * A1 / mu_cr,
-                           omega=sl.lambda2 * A2 / 2.0, sigma=2.0 * sl.lambda1 / lp_over_L,
-                           epsilon=sl.epsilon, lp_over_L=float(lp_over_L),
-                           resolution=result.resolution, error=float(result.errors[0]))
+                           omega=sl.lambda2 * A2 / 2.0, sigma=sigma,
+                           epsilon=sl.epsilon, lp_over_L=lp_over_L,
+                           resolution=result.resolution, error=float(result.errors[0]),
+                           quadrature_nodes=nodes)

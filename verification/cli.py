@@ -28,9 +28,12 @@ from pathlib import Path
 from . import errata as errata_mod
 from . import registry as registry_mod
 from . import report
-from .figures import DPI, use_agg, write_figures
+from .figure_output import DPI, use_agg, write_figures
 from .registry import FIDELITIES, ClaimModuleError, Registry
 from .runner import run, run_trade
+
+__all__ = ["COMMANDS", "DEFAULT_OUT", "UsageError", "build_parser", "cmd_run", "cmd_list",
+           "cmd_figures", "cmd_trade", "cmd_errata", "main"]
 
 COMMANDS = ("run", "list", "figures", "trade", "errata")
 DEFAULT_OUT = "verification-report"
@@ -215,8 +218,9 @@ def main(argv: Sequence[str] | None = None, *, registry: Registry | None = None,
     """Entry point; returns the exit status.
 
     ``registry=None`` uses :data:`verification.registry.REGISTRY` after importing
-    ``modules`` (default: :data:`verification.CLAIM_MODULES`); a given ``registry`` is used
-    as it is (after importing ``modules`` if given). Tests pass a private registry.
+    ``modules`` (default: :func:`verification.claim_modules`, the modules of
+    :data:`verification.CLAIM_PACKAGES`); a given ``registry`` is used as it is (after
+    importing ``modules`` if given). Tests pass a private registry.
     """
     argv = list(sys.argv[1:] if argv is None else argv)
     if not argv or (argv[0] not in COMMANDS and argv[0] not in ("-h", "--help")):
@@ -229,7 +233,7 @@ def main(argv: Sequence[str] | None = None, *, registry: Registry | None = None,
         if registry is None:
             import verification
 
-            registry_mod.load(verification.CLAIM_MODULES if modules is None else modules)
+            registry_mod.load(verification.claim_modules() if modules is None else modules)
             registry = registry_mod.REGISTRY
         elif modules:
             registry_mod.load(modules)

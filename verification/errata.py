@@ -24,6 +24,9 @@ from theory.derivations.registry import Result
 
 from . import report
 
+__all__ = ["COLUMNS", "STDOUT_FORM_WIDTH", "run", "rows", "summary", "table", "markdown",
+           "exit_status"]
+
 #: Columns of the stdout table (the markdown table adds the printed and derived forms).
 COLUMNS = ("equation", "quantity", "status", "method", "difference", "implementation")
 #: Printed and derived forms longer than this are elided on stdout (never in the files).

@@ -12,7 +12,14 @@ import argparse
 
 import numpy as np
 
-from solvers.filament import Gravity, Resolution, Scene, StraightFilament, simulate
+from solvers.filament import (
+    Gravity,
+    Resolution,
+    Scene,
+    SemiImplicitBDF2,
+    StraightFilament,
+    simulate,
+)
 
 __all__ = ["step_cost", "cost_table", "main"]
 
@@ -22,7 +29,8 @@ def step_cost(N: int, hydrodynamics: str, steps: int = 200) -> float:
     scene = Scene(gravity=Gravity(beta=1.0), hydrodynamics=hydrodynamics,
                   initial=StraightFilament(angle=-np.pi / 4))
     dt = 1e-3
-    result = simulate(scene, Resolution(N=N, dt=dt), t_end=steps * dt, startup_doublings=0)
+    result = simulate(scene, Resolution(N=N, dt=dt), t_end=steps * dt,
+                      integrator=SemiImplicitBDF2(startup_doublings=0))
     return result.wall_time / result.steps
 
 

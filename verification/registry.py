@@ -18,6 +18,11 @@ Both decorators register into the module-level :data:`REGISTRY` (looked up at de
 time, so a test may monkeypatch it) and return the decorated function unchanged, so a claim
 or figure stays an ordinary callable in notebooks. A private :class:`Registry` offers the
 same decorators as methods (``reg.claim``, ``reg.figure``).
+
+Claims and figures register when their module is imported: :func:`discover` lists the
+modules of a package (``verification.claims``, ``verification.figures``) in name order
+without importing them, and :func:`load` imports them, raising :class:`ClaimModuleError`
+for any that does not import.
 """
 
 from __future__ import annotations
@@ -25,11 +30,16 @@ from __future__ import annotations
 import fnmatch
 import importlib
 import math
+import pkgutil
 import re
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from numbers import Real
 from typing import Any
+
+__all__ = ["Resolution", "FIDELITIES", "ClaimModuleError", "Part", "Claim", "Figure",
+           "matches", "keeps_part", "Registry", "REGISTRY", "claim", "figure", "discover",
+           "load"]
 
 #: A resolution is a plain dict of solver settings, e.g. ``{"N": 17, "dt": 1e-3}``.
 Resolution = dict[str, Any]
@@ -42,7 +52,7 @@ _SUFFIX = re.compile(r"^[A-Za-z0-9_\-]+(\.[A-Za-z0-9_\-]+)*$")
 
 
 class ClaimModuleError(ImportError):
-    """A module listed as holding claims could not be imported."""
+    """A module (or package) that holds claims or figures could not be imported."""
 
 
 def _check_id(kind: str, value: object) -> str:
@@ -277,13 +287,35 @@ def figure(id: str, *, title: str) -> Callable[[Callable], Callable]:
     return REGISTRY.figure(id, title=title)
 
 
+def discover(packages: Iterable[str]) -> tuple[str, ...]:
+    """The modules of each package, package by package, each package's in name order.
+
+    Modules and subpackages whose name starts with ``_`` are left out. Nothing but the
+    packages themselves is imported (see :func:`load`); a package that does not import, or
+    a name that is a plain module, raises :class:`ClaimModuleError`.
+    """
+    found: list[str] = []
+    for name in packages:
+        try:
+            package = importlib.import_module(name)
+        except Exception as exc:  # a listed package must load: never skip it silently
+            raise ClaimModuleError(
+                f"could not import claim package {name!r}: {type(exc).__name__}: {exc}"
+            ) from exc
+        path = getattr(package, "__path__", None)
+        if path is None:
+            raise ClaimModuleError(f"{name!r} is a module, not a package of claim modules")
+        found += sorted(f"{name}.{info.name}" for info in pkgutil.iter_modules(path)
+                        if not info.name.startswith("_"))
+    return tuple(found)
+
+
 def load(modules: Iterable[str]) -> None:
     """Import each claim module (which registers its claims); fail loudly on any error."""
     for name in modules:
         try:
             importlib.import_module(name)
-        except Exception as exc:  # a listed module must load: never skip it silently
+        except Exception as exc:  # a found module must load: never skip it silently
             raise ClaimModuleError(
-                f"could not import claim module {name!r} "
-                f"(listed in verification.CLAIM_MODULES): {type(exc).__name__}: {exc}"
+                f"could not import claim module {name!r}: {type(exc).__name__}: {exc}"
             ) from exc

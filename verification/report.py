@@ -20,6 +20,10 @@ import numpy as np
 
 from .runner import Record, compact, total_wall
 
+__all__ = ["COLUMNS", "TRADE_COLUMNS", "jsonable", "to_json", "num", "verdict", "cells",
+           "fixed_width", "table", "summary", "machine_info", "markdown_table", "markdown",
+           "trade_rows", "trade_table", "trade_markdown"]
+
 COLUMNS = ("id", "reference", "predicted", "measured", "rel. error", "tolerance", "pass",
            "wall s")
 

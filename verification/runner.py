@@ -22,6 +22,9 @@ from typing import Any, TextIO
 
 from .registry import Claim, Part, Resolution, keeps_part, matches
 
+__all__ = ["STATUSES", "Record", "score", "run_claim", "run", "run_trade", "compact",
+           "total_wall"]
+
 #: Values of :attr:`Record.status`.
 STATUSES = ("pass", "fail", "error")
 

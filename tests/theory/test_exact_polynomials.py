@@ -128,3 +128,21 @@ def test_evaluate_matches_exact_values_and_shapes():
     np.testing.assert_allclose(got, expected, rtol=1e-15, atol=0)
     assert np.ndim(ep.evaluate(p, 0.25)) == 0
     assert ep.integral((F(0),)) == 0 and ep.derivative((F(5),)) == (F(0),)
+
+
+@pytest.mark.parametrize("bad", [(1.5,), (), "12", (F(1), True), (1 + 0j,), None, 3])
+def test_polynomials_must_be_exact_rationals(bad):
+    # Floats would silently leave the exact arithmetic; the rest failed with unnamed errors.
+    with pytest.raises(TypeError, match=r"^p = .* is not a polynomial"):
+        ep.derivative(bad)
+    with pytest.raises(ValueError, match=r"^g = "):
+        ep.operator_P(bad)
+
+
+def test_divide_exact_needs_a_nonzero_leading_coefficient_and_evaluate_finite_u():
+    with pytest.raises(ValueError, match=r"^q = .*nonzero leading coefficient"):
+        ep.divide_exact((F(1), F(1)), (F(1), F(0)))
+    with pytest.raises(ValueError, match=r"^u = nan must be finite"):
+        ep.evaluate((F(1),), np.nan)
+    # an overflowing value is inf, not an error: u^2 at u = 1e200
+    assert ep.evaluate((F(0), F(0), F(1)), 1e200) == np.inf

@@ -130,3 +130,17 @@ def test_broadcasting():
 def test_bad_input_names_the_parameter(call, name):
     with pytest.raises(ValueError, match=name):
         call()
+
+
+def test_dimensional_groups_overflow_to_inf_not_to_an_error():
+    # L^4 overflowed (FloatingPointError) for L = 1e100 although sigma_tilde is 1e100 here;
+    # now the product is formed from mantissas and exponents (numpy.frexp/ldexp).
+    # Reference: the printed eq. 2.41, 2 mu gdot L^4 / (pi^3 kappa ln(1/(eps^2 e))), in
+    # mpmath at 30 digits (rtol 1e-14: a few roundings).
+    with mp.workdps(30):
+        c = 2 * mp.log(100)                                    # ln(1/eps^2), eps = 0.01
+        ref = 2 * mp.mpf(10) ** 400 / (mp.pi**3 * mp.mpf(10) ** 300 * (c - 1))
+    assert ext.sigma_tilde_dimensional(1.0, 1.0, 1e100, 1e300, 0.01) == pytest.approx(
+        float(ref), rel=1e-14)
+    assert ext.sigma_tilde_dimensional(1e300, 1e300, 1e300, 1e-300, 0.01) == np.inf
+    assert ext.stretched_tension_dimensional(0.0, 1e300, 1e300, 1e300, 0.01) == np.inf

@@ -138,3 +138,33 @@ def test_stretching_suppresses_the_end_fluctuations():
     assert np.all(np.diff(Ve) < 0)
     assert Ve[1] == pytest.approx(1 / 105, rel=1e-2)
     assert Ve[-1] < 1e-3 * Ve[0]
+
+
+def test_biharmonic_eigenvalue_at_a_huge_index_is_computed_alone():
+    # n = 10^7 built all 10^7 wavenumbers (5 s). Reference: k_n = (n + 1/2) pi + delta_n
+    # with |delta_n| ~ 2 exp(-(n + 1/2) pi) (thesis A.28), far below 1e-300, so
+    # Lambda_n = (n + 1/2)^4 to rounding (rtol 1e-15).
+    import time
+
+    start = time.perf_counter()
+    lam = ext.biharmonic_eigenvalue([10**7, 10**15])
+    assert time.perf_counter() - start < 0.5        # measured 0.3 ms
+    np.testing.assert_allclose(lam, (np.array([1e7, 1e15]) + 0.5) ** 4, rtol=1e-15)
+    # small n: the same value as the array of roots (theory.eigen, checked against mpmath
+    # in tests/theory/eigen/test_free_beam.py), rtol 1e-15
+    from theory.eigen import free_beam_wavenumbers
+
+    n = np.arange(1, 13)
+    np.testing.assert_allclose(ext.biharmonic_eigenvalue(n),
+                               (free_beam_wavenumbers(12) / np.pi) ** 4, rtol=1e-15)
+
+
+def test_end_variance_accepts_the_whole_documented_range():
+    # sigma_tilde = 1e6 passed end_variance's closed bound and then failed the eigenproblem's
+    # open one; now both are [0, 1e6]. The variance falls with stretching (thesis fig. 2.12).
+    top = ext.end_variance(1e6, 1.0)
+    assert np.isfinite(top) and 0 < top < ext.end_variance(1e3, 1.0)
+    for call in (lambda: ext.end_variance(1e6 * (1 + 1e-15), 1.0),
+                 lambda: ext.fluctuation_variance(0.5, 2e6, 1.0)):
+        with pytest.raises(ValueError, match=r"^sigma_tilde = .*\[0, 1e\+06\]"):
+            call()

@@ -159,3 +159,81 @@ def test_validation_and_endpoints_without_warnings():
     assert op.fourier_symbol_S(0.0, 0.3) == 0
     assert np.all(np.isfinite(op.fourier_symbol_P(5.0, np.array([0.0, 1.0]))))
     assert np.all(np.isfinite(op.S(np.exp, np.array([0.0, 1.0]))))
+
+
+def _mp_symbol_P(k, s, a, b):
+    """Pi_I(k, s) = 2 q(sbar - s) - q(b - s) - q(a - s), q(x) = (e^{ikx} - 1)/x, q(0) = ik,
+    in mpmath at 60 digits (the closed form of P_closed_form, checked against quadrature
+    in test_symbol_P_closed_form_vs_quadrature); the cancellation of the ik terms costs
+    at most ~2 log10(1/k) of the 60 digits."""
+    with mp.workdps(60):
+        k, s, a, b = (mp.mpf(v) for v in (k, s, a, b))
+
+        def q(x):
+            return 1j * k if x == 0 else (mp.expj(k * x) - 1) / x
+        return complex(2 * q(min(max(s, a), b) - s) - q(b - s) - q(a - s))
+
+
+def _mp_symbol_S_series(k, s, a, b):
+    """Lambda_I(k, s) = sign(k) [F(k(b - s)) - F(k(a - s))] (substituting xi = k (s' - s)
+    in the definition) with F as its series sign(x) sum i^n x^n / (n n!), in mpmath at 60
+    digits."""
+    with mp.workdps(60):
+        def F(x):
+            return mp.sign(x) * mp.nsum(lambda n: (1j) ** n * x**n / (n * mp.factorial(n)),
+                                        [1, mp.inf])
+        k, s, a, b = (mp.mpf(v) for v in (k, s, a, b))
+        return complex(mp.sign(k) * (F(k * (b - s)) - F(k * (a - s))))
+
+
+#: Points inside, near the midpoint, near an end and outside; k across the switch of the
+#: series (|k| max(|s - a|, |b - s|) = 1) and down to 1e-12.
+SMALL_K = [1e-12, 1e-6, 1e-3, 0.5, 0.9999, 1.0, 1.0001, 1.5, 2.0, 3.0, -0.7]
+SMALL_K_S = [0.0, 1e-9, 0.3, 0.5, 0.5 + 1e-10, 0.77, 1.0, -0.4, 1.9]
+
+
+@pytest.mark.parametrize("interval", [(0.0, 1.0), (0.0, 0.5), (-0.5, 0.5)])
+def test_symbol_P_small_k_against_mpmath(interval):
+    # Defect: the closed form lost 3.9e-3 relative at (k, s) = (1e-6, 0.5) and returned 0 at
+    # (1e-12, 0.5), where Pi = i k^3 / 12. Reference: mpmath at 60 digits (above). rtol
+    # 4e-16 (10 + phase): a few roundings plus the rounding of the phases k (s - a).
+    for k in SMALL_K:
+        for s in SMALL_K_S:
+            got = op.fourier_symbol_P(k, s, interval=interval)
+            ref = _mp_symbol_P(k, s, *interval)
+            phase = abs(k) * max(abs(s - interval[0]), abs(s - interval[1]))
+            assert abs(got - ref) <= 4e-16 * (10 + phase) * abs(ref), (k, s, got, ref)
+    assert op.fourier_symbol_P(1e-12, 0.5) == pytest.approx(1j * 1e-36 / 12, rel=1e-15)
+
+
+@pytest.mark.parametrize("interval", [(0.0, 1.0), (0.0, 0.5), (-0.5, 0.5)])
+def test_symbol_S_small_k_against_mpmath(interval):
+    # Near the midpoint Im Lambda ~ k (a + b - 2 s) was a difference of two Si (1.9e-8
+    # relative at k = 1e-12); the Taylor series in k keeps full accuracy. Reference: the
+    # series definition of F in mpmath at 60 digits; rtol as for Pi.
+    for k in SMALL_K:
+        for s in SMALL_K_S:
+            got = op.fourier_symbol_S(k, s, interval=interval)
+            ref = _mp_symbol_S_series(k, s, *interval)
+            phase = abs(k) * max(abs(s - interval[0]), abs(s - interval[1]))
+            assert abs(got - ref) <= 4e-16 * (10 + phase) * abs(ref), (k, s, got, ref)
+
+
+@pytest.mark.parametrize("bad", [3 + 1j, np.complex128(3.0), True, "3", {"n": 3}])
+def test_legendre_eigenvalue_refuses_complex_and_non_numbers(bad):
+    # 3 + 1j passed the integer check (its imaginary part was dropped with a warning).
+    with pytest.raises(TypeError, match=r"^n = "):
+        op.legendre_eigenvalue(bad)
+
+
+def test_symbols_and_quadrature_refuse_overflowing_phases_and_node_counts():
+    with pytest.raises(ValueError, match=r"^k = .*s = .*phase"):
+        op.fourier_symbol_S(1e300, 1e300)
+    with pytest.raises(ValueError, match=r"^k = .*s = .*phase"):
+        op.fourier_symbol_P(1e300, -1e300)
+    with pytest.raises(ValueError, match=r"^wavenumber = 1e\+300"):
+        op.S(np.exp, 0.3, wavenumber=1e300)
+    with pytest.raises(TypeError, match=r"^g = 'exp' is not callable"):
+        op.S("exp", 0.3)
+    # far from any overflow: finite, and k = 0 gives exactly 0
+    assert op.fourier_symbol_S(0.0, 1e13) == 0 and op.fourier_symbol_P(0.0, -1e300) == 0

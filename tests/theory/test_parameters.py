@@ -153,3 +153,79 @@ def test_scene_modules_use_the_shared_log_slenderness():
     for module in (shear, extension, sedimentation):
         assert module.log_slenderness is P.log_slenderness
         assert not hasattr(module, "_log_slenderness")
+
+
+# -- validation of types (issue 10) ---------------------------------------------------------
+@pytest.mark.parametrize("bad", [np.array([1.0 + 1.0j]), 1 + 0j, np.complex128(2.0),
+                                 "0.1", {"a": 1}, None, True, np.bool_(False),
+                                 [[1.0, 2.0], [3.0]], [1.0, "a"], [0.1, True]])
+def test_require_finite_refuses_non_real_values_by_name(bad):
+    # Complex values (even with zero imaginary part) were silently truncated to their real
+    # part; strings and dicts gave numpy's unnamed "could not convert" errors.
+    with pytest.raises(P.ParameterTypeError, match=r"^beta = .* is not a real number"):
+        P.require_finite("beta", bad)
+    with pytest.raises(TypeError, match="beta"):       # a TypeError ...
+        P.require_in_range("beta", bad, 0.0, 1.0)
+    with pytest.raises(ValueError, match="beta"):      # ... and a ValueError, for callers
+        P.require_positive("beta", bad)
+
+
+@pytest.mark.parametrize("bad", [3 + 1j, np.complex128(3.0), True, np.bool_(True), "3",
+                                 [3], np.array([3]), None, 2.5, math.nan, math.inf])
+def test_require_integer_refuses_complex_bool_and_non_integers(bad):
+    with pytest.raises(ValueError, match=r"^n = .*integers 0\.\.10"):
+        P.require_integer("n", bad, 0, 10)
+
+
+def test_require_integer_accepts_integral_numbers():
+    assert P.require_integer("n", 3, 0) == 3
+    assert P.require_integer("n", 3.0, 0) == 3
+    assert P.require_integer("n", np.int64(3), 0) == 3
+    assert P.require_integer("n", np.array(3), 0) == 3
+    assert P.require_integer("n", 10**30, 0) == 10**30          # no float rounding
+
+
+def test_require_integers_is_vectorized():
+    out = P.require_integers("n", [0, 2.0, 10**15], 0)
+    assert out.dtype == np.int64 and out.tolist() == [0, 2, 10**15]
+    for bad in ([1, 2.5], [1, -1], [True, 1], [1 + 1j], 10**16):
+        with pytest.raises(ValueError, match=r"^n = "):
+            P.require_integers("n", bad, 0)
+
+
+def test_require_choice_names_unhashable_and_bool_values():
+    for bad in ({"a": 1}, ["constant"], np.array(["constant"]), True, None, 1.5):
+        with pytest.raises(ValueError, match=r"^stiffness = .* is not one of \['constant'"):
+            P.require_choice("stiffness", bad, P.STIFFNESS_PROFILES)
+
+
+def test_require_scalar():
+    assert P.require_scalar("x", np.array(2.5)) == 2.5
+    with pytest.raises(P.ParameterTypeError, match="x = .* must be a scalar"):
+        P.require_scalar("x", [1.0, 2.0])
+
+
+@pytest.mark.parametrize("s", [2.0, -0.1, math.nan, [0.5, 1.5]])
+def test_profiles_validate_arc_length(s):
+    # c(2.0) of the uniform profile was NaN (log of a negative number).
+    for method in (lambda s: P.thickness_profile("uniform").c(s, 0.01),
+                   lambda s: P.thickness_profile("spheroidal").r(s),
+                   lambda s: P.thickness_profile("uniform").c_s(s, 0.01),
+                   lambda s: P.thickness_profile("uniform").F_g(s),
+                   lambda s: P.stiffness_profile("uniform-material").B_ss(s)):
+        with pytest.raises(ValueError, match=r"^s = .*\[0, 1\]"):
+            method(s)
+
+
+def test_profiles_refuse_unknown_names_and_vectorize_epsilon():
+    with pytest.raises(ValueError, match="thickness = 'conical'"):
+        P.ThicknessProfile("conical")
+    with pytest.raises(ValueError, match="stiffness = 'soft'"):
+        P.StiffnessProfile("soft")
+    # c(s, epsilon) broadcasts an array epsilon (Slenderness is scalar-only): ln(1/eps^2)
+    # at the midpoint, where 4 s (1 - s) = 1 (rtol 1e-15: one rounding of log).
+    eps = np.array([0.01, 0.1])
+    c = P.thickness_profile("uniform").c(0.5, eps)
+    np.testing.assert_allclose(c, -2.0 * np.log(eps), rtol=1e-15)
+    assert P.thickness_profile("uniform").c_s(np.array([0.0, 1.0]), 0.01).tolist() == [
+        math.inf, -math.inf]

@@ -1,4 +1,4 @@
-"""Tests for theory.sedimentation: weakly flexible sedimenting filament [thesis 4.3, 4.4]."""
+"""Tests for theory.sedimentation: weakly flexible sedimenting filament [thesis 4.3]."""
 
 import math
 from fractions import Fraction
@@ -47,7 +47,7 @@ def close(got, ref, rtol, cond=0.0, atol=0.0):
 def test_shape_polynomial_equals_printed_form(stiffness):
     # Exact: the coefficients computed from B h_ss = s^2 (1-s)^2 / 2 equal eq. 4.29 / 4.37.
     printed = sp.Poly(PRINTED_H[stiffness], U).all_coeffs()[::-1]
-    computed = sed._shape_poly(stiffness)
+    computed = sed.shape_polynomial(stiffness)
     assert [sp.Rational(f.numerator, f.denominator) for f in computed] == printed
     # Float evaluation against mpmath at 30 digits, rtol 1e-14 (Horner roundings).
     s = np.linspace(0, 1, 9)
@@ -62,7 +62,7 @@ def test_shape_solves_its_definition(stiffness):
     # taken from theory.parameters (spheroidal thickness).
     s = sp.symbols("s")
     h = sum(sp.Rational(a.numerator, a.denominator) * (s - sp.Rational(1, 2)) ** k
-            for k, a in enumerate(sed._shape_poly(stiffness)))
+            for k, a in enumerate(sed.shape_polynomial(stiffness)))
     B = 16 * s**2 * (1 - s) ** 2 if stiffness == "uniform-material" else sp.Integer(1)
     assert sp.expand(B * sp.diff(h, s, 2) - s**2 * (1 - s) ** 2 / 2) == 0
     assert h.subs(s, sp.Rational(1, 2)) == 0 and sp.diff(h, s).subs(s, sp.Rational(1, 2)) == 0
@@ -107,9 +107,9 @@ def test_shape_integrals_by_quadrature(stiffness):
 def test_operator_P_pointwise_against_quadrature():
     # The exact polynomial P[h] against direct quadrature at a few stations (rtol 1e-13).
     for stiffness in STIFFNESS:
-        Ph = sed._operator_P(sed._shape_poly(stiffness))
+        Ph = ep.operator_P(sed.shape_polynomial(stiffness))
         for s in (0.0, 0.13, 0.5, 0.8, 1.0):
-            got = sed._evaluate(Ph, np.array(s - 0.5))
+            got = ep.evaluate(Ph, np.array(s - 0.5))
             assert close(got, mp_operator_P(stiffness, s), 1e-13, atol=1e-17)
 
 
@@ -312,7 +312,7 @@ def test_cloud_statistics_against_quadrature(stiffness, beta):
 
 
 # ----------------------------------------------------------------------------------------
-# leading-order velocity, tension and base state
+# leading-order velocity and tension
 # ----------------------------------------------------------------------------------------
 @pytest.mark.parametrize("epsilon", [1e-300, 0.01, 0.3])
 def test_leading_order_velocity(epsilon):
@@ -337,7 +337,7 @@ def test_leading_order_velocity(epsilon):
 
 def test_tensions_solve_their_equations():
     # sympy: T_s - F_g cos(theta) = cos(theta) [eq. 4.23], F_g = -6 s(1-s), T(0) = 0, then
-    # T(1) = 0; the base state (theta = 0) is eq. 4.49. Float comparison rtol 1e-14.
+    # T(1) = 0. Float comparison rtol 1e-14.
     s, th = sp.symbols("s theta")
     T = sp.integrate(sp.cos(th) * (1 - 6 * s * (1 - s)), (s, 0, s))
     assert sp.simplify(T.subs(s, 1)) == 0
@@ -346,18 +346,6 @@ def test_tensions_solve_their_equations():
         expected = [float(T.subs({s: sp.Float(p), th: sp.Float(theta)})) for p in pts]
         np.testing.assert_allclose(sed.leading_order_tension(pts, theta), expected,
                                    rtol=1e-14, atol=1e-16)
-    expected = [float(T.subs({s: sp.Float(p), th: 0})) for p in pts]
-    np.testing.assert_allclose(sed.base_state_tension(pts), expected, rtol=1e-14, atol=1e-16)
-    # Tensile trailing half, compressive leading half.
-    assert sed.base_state_tension(0.25) > 0 > sed.base_state_tension(0.75)
-
-
-@pytest.mark.parametrize("epsilon", [1e-300, 0.01, 0.49])
-def test_base_state_speed(epsilon):
-    # U = 2(c - 1) [eq. 4.47-4.49] in mpmath; equals -U_y of the vertical filament.
-    expected = float(2 * (-2 * mp.log(mp.mpf(epsilon)) - 1))
-    assert sed.base_state_speed(epsilon) == pytest.approx(expected, rel=1e-15)
-    assert -sed.leading_order_velocity(0.0, epsilon)[1] == pytest.approx(expected, rel=1e-15)
 
 
 def test_broadcasting():
@@ -374,7 +362,8 @@ def test_broadcasting():
 
 
 @pytest.mark.parametrize("call, match", [
-    (lambda: sed.orientation(1.0, 0.3, math.inf, 0.01, "constant"), "beta = inf is not allowed"),
+    (lambda: sed.orientation(1.0, 0.3, math.inf, 0.01, "constant"),
+     r"beta = inf .*no reorientation"),
     (lambda: sed.orientation(1.0, 0.3, 0.0, 0.01, "constant"), r"beta = 0\.0 .*\(0, inf\)"),
     (lambda: sed.orientation(1.0, 0.3, -1.0, 0.01, "constant"), "beta"),
     (lambda: sed.orientation(math.nan, 0.3, 1.0, 0.01, "constant"), "t = nan"),
@@ -386,7 +375,6 @@ def test_broadcasting():
     (lambda: sed.shape_integrals("soft"), "stiffness"),
     (lambda: sed.leading_order_velocity(0.3, 0.5), r"epsilon = 0\.5 .*\(0, 0\.5\)"),
     (lambda: sed.leading_order_tension(-0.1, 0.3), "s = -0.1"),
-    (lambda: sed.base_state_tension(2.0), "s = 2.0"),
     (lambda: sed.trajectory_depth(1.0, 0.0, 2.0, 0.01, "constant"), "theta0 = 0.0"),
     (lambda: sed.trajectory_depth(1.0, 2.0, 2.0, 0.01, "constant"), "theta0 = 2.0"),
     (lambda: sed.trajectory_depth(1e9, 0.3, 2.0, 0.01, "constant"), r"X = 1000000000\.0"),
@@ -532,3 +520,144 @@ def test_terminal_max_deflection_broadcasting_and_errors():
         sed.terminal_max_deflection(1.0, "soft")
     with pytest.raises(ValueError, match="length_preserving = 'yes'"):
         sed.terminal_max_deflection(1.0, "constant", "yes")
+
+
+# ----------------------------------------------------------------------------------------
+# extremes: overflow of k t and of K = beta (c - 3) / A, tiny angles, non-numbers
+# ----------------------------------------------------------------------------------------
+def mp_trajectory(t, theta0, beta, epsilon, stiffness):
+    """(X, Y) of the printed eq. 4.42-4.43 in mpmath with 40 digits beyond those that the
+    differences theta - theta0 and the logarithm lose for small |k t| (mpmath's exponent
+    range is unbounded, so e^{2kt} with |kt| ~ 1e309 is exact)."""
+    with mp.workdps(40):
+        kt = mp_params(epsilon, beta, stiffness)[2] * mp.mpf(t)
+        lost = int(-mp.log10(abs(kt))) if 0 < abs(kt) < 1 else 0
+    with mp.workdps(40 + lost):
+        c, A, k, K = mp_params(epsilon, beta, stiffness)
+        t, th0 = mp.mpf(t), mp.mpf(theta0)
+        kt = k * t
+        tan0 = mp.tan(th0)
+        X = K * (mp.atan(tan0 * mp.exp(kt)) - th0)
+        log_ratio = mp.log(1 + tan0**2) + 2 * kt - mp.log(1 + tan0**2 * mp.exp(2 * kt))
+        return X, -(c + 1) * t - K / 2 * log_ratio
+
+
+@pytest.mark.parametrize("stiffness", STIFFNESS)
+@pytest.mark.parametrize("beta", [1e-10, 2.0, 1e300, 1.7e308])
+@pytest.mark.parametrize("theta0", [1e-300, 0.5, math.pi / 2, -1.2])
+def test_trajectory_in_the_far_past_against_mpmath(stiffness, beta, theta0):
+    # Regression: trajectory(-1e300, 0.5, 1e-10, 0.01, "constant") returned Y = inf (k t
+    # overflowed); Y ~ 1.64e301 is right. Past times through the switch z = -2 k t = 1 of
+    # the two forms of Y (k t = -0.5), against mpmath at 40 digits; rtol 1e-13 (a few
+    # roundings; Y depends on k t with condition number <= 1 here).
+    eps = 0.01
+    k = float(sed.rotation_coefficient(eps, stiffness)) / beta
+    with np.errstate(over="ignore"):            # k is subnormal for beta = 1.7e308
+        times = [-1e300, -1e20, -3.0 / k, -0.5 / k * (1 + 1e-9), -0.5 / k * (1 - 1e-9),
+                 -1e-300]
+    for t in filter(math.isfinite, times):
+        X, Y = sed.trajectory(t, theta0, beta, eps, stiffness)
+        X_ref, Y_ref = mp_trajectory(t, theta0, beta, eps, stiffness)
+        assert close(Y, Y_ref, 1e-13), (t, Y, Y_ref)
+        assert close(X, X_ref, 1e-13, atol=1e-300), (t, X, X_ref)
+    ref = mp_trajectory(-1e300, 0.5, 1e-10, 0.01, "constant")[1]
+    assert float(ref) == pytest.approx(1.6420680743952e301, rel=1e-12)   # the issue's number
+
+
+def test_trajectory_is_continuous_across_the_switch_of_forms():
+    # At k t = -1/2 the depth changes formula; over a step dt the path moves by |V_y| dt
+    # (|V_y| <= 2(c - 1)), so the two sides agree to that plus rounding (rtol 1e-14).
+    beta, eps, st = 2.0, 0.01, "constant"
+    c = -2 * math.log(eps)
+    t0 = -0.5 * beta / float(sed.rotation_coefficient(eps, st))
+    for theta0 in (1e-3, 0.5, 1.5):
+        dt = 1e-12 * abs(t0)
+        lo = sed.trajectory(t0 - dt, theta0, beta, eps, st)[1]
+        hi = sed.trajectory(t0 + dt, theta0, beta, eps, st)[1]
+        assert abs(hi - lo) <= 2 * (c - 1) * 2 * dt + 1e-14 * abs(lo)
+
+
+def test_huge_beta_gives_finite_exact_values():
+    # K = beta (c - 3) / A overflows for beta ~ 1e308, but X = K (theta - theta0) and the
+    # depth stay finite (X ~ (c - 3) t sin(2 theta0) / 2); no inf * 0 = nan at t = 0 or
+    # theta0 = 0. Against mpmath (rtol 1e-13) and exact zeros.
+    eps, st, beta = 0.01, "constant", 1.7e308
+    for t in (0.0, 1.0, 1e300):
+        for theta0 in (0.0, 0.4):
+            X, Y = sed.trajectory(t, theta0, beta, eps, st)
+            X_ref, Y_ref = mp_trajectory(t, theta0, beta, eps, st)
+            assert close(X, X_ref, 1e-13, atol=1e-300) and close(Y, Y_ref, 1e-13)
+    assert sed.terminal_drift(beta, 0.0, eps, st) == 0.0
+    assert sed.terminal_drift(beta, 0.4, eps, st) == math.inf      # exact: K > 1.8e308
+    # the depth at X = 1 for beta = 1e300: X / K ~ 3e-302, Y = O(1) (rtol 1e-13)
+    assert close(sed.trajectory_depth(1.0, 0.4, 1e300, eps, st),
+                 _mp_depth(1.0, 0.4, 1e300, eps, st), 1e-13)
+
+
+def _mp_depth(X, theta0, beta, epsilon, stiffness):
+    """Y(X) of eq. 4.44 in mpmath with 40 digits beyond those lost in phi / theta0 - 1."""
+    with mp.workdps(40):
+        delta = mp.mpf(X) / mp_params(epsilon, beta, stiffness)[3]
+        lost = int(-mp.log10(abs(delta))) if 0 < abs(delta) < 1 else 0
+    with mp.workdps(40 + lost):
+        c, A, k, K = mp_params(epsilon, beta, stiffness)
+        th0 = mp.mpf(theta0)
+        phi = th0 + mp.mpf(X) / K
+        alpha = (c + 1) / (c - 3)
+        return -K * (alpha * mp.log(mp.tan(phi) / mp.tan(th0)) + mp.log(mp.sin(phi) / mp.sin(th0)))
+
+
+@pytest.mark.parametrize("theta0", [5e-324, 1e-300, -1e-300])
+def test_trajectory_depth_for_tiny_initial_angles(theta0):
+    # Regression: the ratio tan(phi)/tan(theta0) overflowed for subnormal theta0; Y is
+    # finite (~ ln(1/theta0)). Against mpmath at 40 digits, rtol 1e-13.
+    beta, eps, st = 2.0, 0.01, "constant"
+    X = 0.999 * sed.terminal_drift(beta, theta0, eps, st)
+    assert close(sed.trajectory_depth(X, theta0, beta, eps, st),
+                 _mp_depth(X, theta0, beta, eps, st), 1e-13)
+
+
+def test_rates_for_huge_angles_and_subnormal_beta():
+    # theta = 1.7e308: sin(2 theta) is evaluated as 2 sin cos (2 theta would overflow to inf
+    # and give nan); against mpmath at 40 digits (the float angle taken exactly), rtol 1e-14.
+    eps, st = 0.01, "constant"
+    A = float(sed.rotation_coefficient(eps, st))
+    with mp.workdps(400):
+        ref = mp.mpf(A) / 2 * mp.sin(2 * mp.mpf(1.7e308))
+    assert sed.rotation_rate(1.7e308, 1.0, eps, st) == pytest.approx(float(ref), rel=1e-13)
+    # subnormal beta: the exact rates exceed the float range (+inf), and theta = 0 gives 0
+    assert sed.rotation_rate(0.3, 5e-324, eps, st) == math.inf
+    assert sed.rotation_rate(0.0, 5e-324, eps, st) == 0.0
+    assert sed.deflection(0.0, 0.3, 5e-324, st) == math.inf
+
+
+@pytest.mark.parametrize("call, name", [
+    (lambda: sed.shape("0.3", "constant"), "s"),
+    (lambda: sed.shape(0.3, {}), "stiffness"),
+    (lambda: sed.shape(0.3, ["constant"]), "stiffness"),
+    (lambda: sed.orientation(1.0, 1 + 1j, 2.0, 0.01, "constant"), "theta0"),
+    (lambda: sed.orientation({}, 0.3, 2.0, 0.01, "constant"), "t"),
+    (lambda: sed.trajectory(1.0, 0.3, "2", 0.01, "constant"), "beta"),
+    (lambda: sed.trajectory(1.0, 0.3, 2.0, 0.01j, "constant"), "epsilon"),
+    (lambda: sed.velocities(1.0, 0.3, True, 0.01, "constant"), "beta"),
+    (lambda: sed.terminal_max_deflection(1.0, "constant", 1), "length_preserving"),
+    (lambda: sed.terminal_max_deflection(1.0, "constant", "yes"), "length_preserving"),
+    (lambda: sed.leading_order_tension(0.3, None), "theta"),
+    (lambda: sed.rotation_coefficient("0.01", "constant"), "epsilon"),
+    (lambda: sed.cloud_drift_variance([1.0, "x"], 0.01, "constant"), "beta"),
+])
+def test_non_numbers_name_the_parameter(call, name):
+    # Strings, dicts, complex numbers, booleans and None are refused with a TypeError (or
+    # ValueError) that names the parameter, not numpy's own message.
+    with pytest.raises((TypeError, ValueError), match=rf"^{name} = "):
+        call()
+
+
+def test_cloud_variance_near_the_float_maximum():
+    # (pi - 3) K^2 = 1.19e308 at beta = 1e153 is finite, although K^2 alone is not
+    # (regression: the square overflowed first). mpmath at 30 digits, rtol 1e-14.
+    eps, st, beta = 0.01, "uniform-material", 1e153
+    with mp.workdps(30):
+        c, A, k, K = mp_params(eps, beta, st)
+        ref = (mp.pi - 3) * K**2
+    assert sed.cloud_drift_variance(beta, eps, st) == pytest.approx(float(ref), rel=1e-14)

@@ -165,7 +165,7 @@ def test_leading_eigenvalue_stable_at_large_M():
 # 6. timing
 # ----------------------------------------------------------------------------------------
 def test_timing_M30():
-    sphere._sector_structure.cache_clear()          # cold: includes building the Gram matrices
+    sphere.clear_cache()                            # cold: includes building the Gram matrices
     start = time.perf_counter()
     sphere.growth_rate(0.3, 100.0, 1e6, M=30, full_output=True)
     cold = time.perf_counter() - start
@@ -267,12 +267,57 @@ def test_orientation_quadrature_exactness():
 
 
 @pytest.mark.parametrize("eta", [2.0, 543.0, 5e4])
-def test_fk_column_quadrature_converged(eta, monkeypatch):
+def test_fk_column_quadrature_converged(eta):
     # F_k contains exp(-2 eta u^2): the column with M + 64 nodes on |u| <= min(1, 9/sqrt(2 eta))
     # must agree with 400 extra nodes (measured: 1.5e-14 to 3.2e-14 relative).
     Pe = 4.0 * CO.lambda3 * 10.0 * eta / CO.A            # beta = 10
     col = sphere.operator_matrix(0.3, 10.0, Pe, M=30)[:, 0]
-    rule = sphere._fk_rule
-    monkeypatch.setattr(sphere, "_fk_rule", lambda M, e: (M + 400, rule(M, e)[1]))
-    fine = sphere.operator_matrix(0.3, 10.0, Pe, M=30)[:, 0]
+    assert sphere.fk_quadrature_rule(30, eta)[0] == 30 + 64
+    fine = sphere.operator_matrix(0.3, 10.0, Pe, M=30, fk_nodes=30 + 400)[:, 0]
     assert np.abs(col - fine).max() <= 1e-12 * np.abs(fine).max()
+
+
+# ----------------------------------------------------------------------------------------
+# 9. validation of the extremes (issue 10)
+# ----------------------------------------------------------------------------------------
+def _identity_jacobian(p):
+    return np.broadcast_to(np.eye(3), (len(p), 3, 3)).copy()
+
+
+@pytest.mark.parametrize("p, message", [
+    ([[1.0, 1.0, 1.0]], r"^p\[0\] = .*has norm .*unit vectors"),
+    ([[1.0, 0.0]], r"^p has shape \(1, 2\)"),
+    ([[math.nan, 0.0, 1.0]], r"^p = .*finite"),
+    ("p", r"^p = 'p' is not a real number")])
+def test_surface_divergence_validates_p(p, message):
+    # Non-unit p silently gave the divergence of a different field.
+    with pytest.raises(ValueError, match=message):
+        sphere.surface_divergence(_identity_jacobian, p)
+
+
+def test_surface_divergence_of_the_identity_is_two():
+    # w(x) = x: div_p p = tr(I - pp) = 2 on the unit sphere (thesis app. F); rounding only.
+    nodes, _ = sphere.orientation_quadrature(6)
+    np.testing.assert_allclose(sphere.surface_divergence(_identity_jacobian, nodes), 2.0,
+                               rtol=1e-15)
+    with pytest.raises(ValueError, match=r"^jacobian\(p\) has shape"):
+        sphere.surface_divergence(lambda p: np.eye(3), nodes)
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    (dict(k_star=1e155), r"^k_star = 1e\+155 is outside the valid range \[0, 1e\+06\]"),
+    (dict(k_star=1e6, Pe=1e-300), r"^k_star = 1000000\.0, beta = .*exceed the float range"),
+    (dict(beta=1e-300), r"^Pe = .*beta = 1e-300: the anisotropy eta"),
+    (dict(fk_nodes=3), r"^fk_nodes = 3 ")])
+def test_operator_matrix_refuses_overflowing_parameters(kwargs, message, capfd):
+    # k* > 1e154 made k^2 overflow: NaN entries, and LAPACK printed to stderr.
+    args = dict(k_star=0.3, beta=10.0, Pe=1e4, M=8) | kwargs
+    with pytest.raises(ValueError, match=message):
+        sphere.operator_matrix(**args)
+    assert capfd.readouterr().err == ""
+
+
+def test_largest_wavenumber_gives_a_finite_stable_rate():
+    # At k* = K_STAR_MAX the mode decays like -lambda1 (k* k_m)^2 / Pe: finite and negative.
+    sigma = sphere.growth_rate(sphere.K_STAR_MAX, 10.0, 1e4, M=8)
+    assert np.isfinite(sigma) and sigma < 0

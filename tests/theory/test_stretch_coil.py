@@ -276,3 +276,40 @@ def test_landau_constants_validate_inputs():
         landau_constants(0.01, -1.0)
     with pytest.raises(ValueError, match="epsilon"):
         landau_constants(0.7, 10.0)
+
+
+@pytest.mark.parametrize("epsilon", [0.3, math.exp(-1.5), 0.0])
+def test_landau_constants_need_positive_lambda2(epsilon):
+    # omega = lambda2 A2 / 2 with lambda2 = ln(1/eps^2) - 3 < 0 for eps > e^{-3/2}: the old
+    # code returned a negative omega at eps = 0.3.
+    from theory.stretch_coil import landau_constants
+
+    with pytest.raises(ValueError, match=r"^epsilon = .*\(0, 0\.22313\)"):
+        landau_constants(epsilon, 10.0)
+
+
+@pytest.mark.parametrize("nodes", [2, 69, 2.5, True, "200", 10**6])
+def test_landau_constants_validate_quadrature_nodes(nodes):
+    # 2 nodes gave wrong-sign constants and 2.5 was truncated: the integrand of A2 has
+    # degree 4 d - 2 (d = 35 at eps = 0.01), so at least 2 d = 70 nodes are needed.
+    from theory.stretch_coil import landau_constants
+
+    with pytest.raises(ValueError, match=r"^quadrature_nodes = "):
+        landau_constants(0.01, 10.0, quadrature_nodes=nodes)
+
+
+def test_landau_constants_quadrature_is_exact_and_cheap():
+    # Reference: the same integrals with 2000 nodes (exact for the polynomial mode, like the
+    # default 2 d nodes: they agree to rounding, rtol 1e-12). 2000 nodes took 15 s before
+    # (numpy's leggauss); scipy's roots_legendre makes it well under a second.
+    import time
+
+    from theory.stretch_coil import landau_constants
+
+    default = landau_constants(0.01, 10.0)
+    start = time.perf_counter()
+    many = landau_constants(0.01, 10.0, quadrature_nodes=2000)
+    assert time.perf_counter() - start < 5.0          # measured 0.1 s; slack for load
+    assert default.quadrature_nodes == 2 * (default.resolution - 1)
+    for name in ("A1", "A2", "gamma", "omega"):
+        assert getattr(many, name) == pytest.approx(getattr(default, name), rel=1e-12)

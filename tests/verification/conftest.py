@@ -1,10 +1,12 @@
-"""A private registry of fake claims and figures with hand-computable verdicts.
+"""A private registry of fake claims and figures with hand-computable verdicts, and
+temporary packages of claim modules for the discovery tests.
 
 Every expected number below follows from the fake's own arithmetic (no solver involved):
 rel_error = |measured - predicted| / scale, scale = |predicted| unless given.
 """
 
 import math
+import sys
 import time
 
 import pytest
@@ -78,3 +80,38 @@ def build_fake_registry() -> Registry:
 @pytest.fixture
 def fake_registry() -> Registry:
     return build_fake_registry()
+
+
+#: Source of a claim module registering one exact claim ``ch9.<name>``.
+_GOOD_CLAIM_MODULE = (
+    "from verification.registry import Part, claim\n"
+    "@claim('ch9.{name}', reference='eq. 9.9', resolutions={{'quick': {{}}}})\n"
+    "def f(resolution):\n"
+    "    return [Part(quantity='q', predicted=1.0, measured=1.0, tolerance=0.0,"
+    " reason='exact')]\n"
+)
+
+
+@pytest.fixture
+def claim_package(tmp_path, monkeypatch):
+    """``make(package, {module: source})`` writes a package of claim modules on sys.path;
+    the package and its modules are removed from ``sys.modules`` afterwards.
+    ``make.good(name)`` is the source of a module registering the exact claim ``ch9.<name>``.
+    """
+    made = []
+    monkeypatch.syspath_prepend(str(tmp_path))
+
+    def make(package: str, modules: dict[str, str]) -> str:
+        root = tmp_path / package
+        root.mkdir()
+        (root / "__init__.py").write_text("")
+        for name, source in modules.items():
+            (root / f"{name}.py").write_text(source)
+        made.append(package)
+        return package
+
+    make.good = lambda name: _GOOD_CLAIM_MODULE.format(name=name)
+    yield make
+    for name in list(sys.modules):
+        if any(name == p or name.startswith(p + ".") for p in made):
+            del sys.modules[name]

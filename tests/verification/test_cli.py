@@ -161,30 +161,33 @@ def test_failing_figure_is_reported(tmp_path, capsys):
     assert "FAILED fig9.1: raised TypeError" in out and "FAILED fig9.2: raised RuntimeError" in out
 
 
-def test_missing_claim_module_fails_loudly(monkeypatch, tmp_path, capsys):
+def test_missing_claim_package_fails_loudly(monkeypatch, capsys):
     monkeypatch.setattr(registry_mod, "REGISTRY", Registry())
-    monkeypatch.setattr(verification, "CLAIM_MODULES", ("verification.no_such_chapter",))
+    monkeypatch.setattr(verification, "CLAIM_PACKAGES", ("verification.no_such_chapter",))
     assert main(["list"]) == 2
-    assert "could not import claim module 'verification.no_such_chapter'" in (
+    assert "could not import claim package 'verification.no_such_chapter'" in (
         capsys.readouterr().err)
 
 
-def test_default_registry_is_filled_by_claim_modules(monkeypatch, tmp_path, capsys):
+def test_broken_claim_module_fails_loudly(monkeypatch, claim_package, capsys):
+    monkeypatch.setattr(registry_mod, "REGISTRY", Registry())
+    pkg = claim_package("cli_broken_pkg", {"ch9_broken": "raise RuntimeError('half')\n"})
+    monkeypatch.setattr(verification, "CLAIM_PACKAGES", (pkg,))
+    assert main(["list"]) == 2
+    assert ("could not import claim module 'cli_broken_pkg.ch9_broken': RuntimeError: half"
+            in capsys.readouterr().err)
+
+
+def test_default_registry_is_filled_by_discovered_modules(monkeypatch, claim_package,
+                                                          tmp_path):
     fresh = Registry()
     monkeypatch.setattr(registry_mod, "REGISTRY", fresh)
-    (tmp_path / "cli_claims_mod.py").write_text(
-        "from verification.registry import Part, claim\n"
-        "@claim('ch9.cli', reference='eq. 9.9', resolutions={'quick': {}})\n"
-        "def f(resolution):\n"
-        "    return [Part(quantity='q', predicted=1.0, measured=1.0, tolerance=0.0,"
-        " reason='exact')]\n")
-    monkeypatch.syspath_prepend(str(tmp_path))
-    monkeypatch.delitem(sys.modules, "cli_claims_mod", raising=False)
-    monkeypatch.setattr(verification, "CLAIM_MODULES", ("cli_claims_mod",))
+    pkg = claim_package("cli_claims_pkg", {"ch9_b": claim_package.good("b"),
+                                           "ch9_a": claim_package.good("a")})
+    monkeypatch.setattr(verification, "CLAIM_PACKAGES", (pkg,))
     code = main(["--out", str(tmp_path / "rep"), "--no-figures"])
-    sys.modules.pop("cli_claims_mod", None)
-    assert code == 0 and list(fresh.claims) == ["ch9.cli"]
-    assert [d["id"] for d in _json(tmp_path / "rep" / "report.json")] == ["ch9.cli"]
+    assert code == 0 and list(fresh.claims) == ["ch9.a", "ch9.b"]   # name order
+    assert [d["id"] for d in _json(tmp_path / "rep" / "report.json")] == ["ch9.a", "ch9.b"]
 
 
 def test_python_m_verification_help():

@@ -1,4 +1,5 @@
-"""Registry, decorators, Part validation, --only matching, claim-module loading."""
+"""Registry, decorators, Part validation, --only matching, claim-module discovery and
+loading."""
 
 import math
 import sys
@@ -11,6 +12,7 @@ from verification.registry import (
     ClaimModuleError,
     Part,
     Registry,
+    discover,
     keeps_part,
     load,
     matches,
@@ -149,11 +151,41 @@ def test_select_claims_and_figures(fake_registry):
     assert fake_registry.select_figures(["fig4.*"]) == []
 
 
-def test_claim_modules_are_listed_in_one_place():
-    assert verification.CLAIM_MODULES == ("verification.ch2", "verification.ch2_stability",
-                                           "verification.ch4", "verification.ch4_figures",
-                                           "verification.ch4_buckling", "verification.ch5",
-                                           "verification.ch5_figures")
+def test_claim_modules_are_discovered_in_report_order():
+    # Claims first, then figures, each package in name order: the order of the report
+    # (chapter 2 flows, chapter 2 stability, 4.3, 4.4, chapter 5).
+    chapters = ("ch2_flows", "ch2_stability", "ch4_sedimentation",
+                "ch4_sedimentation_buckling", "ch5_suspension")
+    assert verification.CLAIM_PACKAGES == ("verification.claims", "verification.figures")
+    assert verification.claim_modules() == (
+        *(f"verification.claims.{c}" for c in chapters),
+        *(f"verification.figures.{c}" for c in chapters))
+
+
+def test_discover_lists_modules_in_name_order_without_importing_them(claim_package):
+    pkg = claim_package("disc_pkg", {"b_second": "raise RuntimeError('half-written')\n",
+                                     "a_first": claim_package.good("first"),
+                                     "_helper": "raise RuntimeError('private')\n"})
+    assert discover([pkg]) == ("disc_pkg.a_first", "disc_pkg.b_second")
+    assert "disc_pkg.b_second" not in sys.modules
+
+
+def test_discover_fails_loudly_on_a_missing_package_or_a_plain_module():
+    with pytest.raises(ClaimModuleError, match="claim package 'verification.no_such_chapter'"):
+        discover(["verification.no_such_chapter"])
+    with pytest.raises(ClaimModuleError, match="not a package"):
+        discover(["verification.registry"])
+
+
+def test_a_discovered_module_that_does_not_import_fails_loudly(claim_package, monkeypatch):
+    fresh = Registry()
+    monkeypatch.setattr(registry_mod, "REGISTRY", fresh)
+    pkg = claim_package("broken_pkg", {"a_good": claim_package.good("good"),
+                                       "b_broken": "raise RuntimeError('half-written')\n"})
+    with pytest.raises(ClaimModuleError,
+                       match="'broken_pkg.b_broken': RuntimeError: half-written"):
+        load(discover([pkg]))
+    assert list(fresh.claims) == ["ch9.good"]
 
 
 def test_load_fails_loudly_on_a_missing_module():
@@ -169,17 +201,9 @@ def test_load_fails_loudly_on_a_broken_module(tmp_path, monkeypatch):
     sys.modules.pop("broken_claims_mod", None)
 
 
-def test_load_registers_a_module_claims(tmp_path, monkeypatch):
+def test_load_registers_a_module_claims(claim_package, monkeypatch):
     fresh = Registry()
     monkeypatch.setattr(registry_mod, "REGISTRY", fresh)
-    (tmp_path / "good_claims_mod.py").write_text(
-        "from verification.registry import Part, claim\n"
-        "@claim('ch9.loaded', reference='eq. 9.9', resolutions={'quick': {}})\n"
-        "def f(resolution):\n"
-        "    return [Part(quantity='q', predicted=1.0, measured=1.0, tolerance=0.0,"
-        " reason='exact')]\n")
-    monkeypatch.syspath_prepend(str(tmp_path))
-    monkeypatch.delitem(sys.modules, "good_claims_mod", raising=False)
-    load(["good_claims_mod"])
-    sys.modules.pop("good_claims_mod", None)
+    pkg = claim_package("good_claims_pkg", {"loaded": claim_package.good("loaded")})
+    load([f"{pkg}.loaded"])
     assert list(fresh.claims) == ["ch9.loaded"]

@@ -8,9 +8,13 @@ Each chapter module registers its formulas in :data:`registry.FORMULAS` on impor
 modules; :func:`check_all` derives and compares every formula. ``python -m verification
 errata`` prints the table and writes ``verification-report/errata.md``.
 
-Modules (:data:`MODULES`): ``ch2`` (rods and filaments in simple flows, with appendix A),
-``ch3`` (Brownian rods, with appendix B), ``ch4`` (sedimentation), ``appendix_c`` (the
-uniform-thickness filament), ``appendix_d``, ``ch5`` (suspensions, with appendix F).
+Modules (:data:`MODULES`, in chapter order): ``ch2`` (rods and filaments in simple flows,
+with appendix A), ``ch3`` (Brownian rods, with appendix B), ``ch4`` (sedimentation of a
+weakly flexible filament, sections 4.2-4.3), ``ch4_buckling`` (buckling, section 4.4),
+``appendix_c`` (the uniform-thickness filament), ``appendix_d``, ``ch5`` (suspensions: base
+state and dispersion relation, sections 5.1-5.3.3, with appendix F),
+``ch5_direct_effects`` (direct effects of flexibility and Brownian motion, the aligned
+state, sections 5.3.4-5.3.5).
 """
 
 from __future__ import annotations
@@ -29,9 +33,11 @@ MODULES: tuple[str, ...] = (
     "theory.derivations.ch2",
     "theory.derivations.ch3",
     "theory.derivations.ch4",
+    "theory.derivations.ch4_buckling",
     "theory.derivations.appendix_c",
     "theory.derivations.appendix_d",
     "theory.derivations.ch5",
+    "theory.derivations.ch5_direct_effects",
 )
 
 

@@ -46,6 +46,8 @@ from theory.parameters import thickness_profile
 
 from .registry import formula
 
+__all__ = ["unit_integral", "value_at", "integral_from"]
+
 # ----------------------------------------------------------------------------------------
 # symbols (shared by the derived and the printed forms: matched by name)
 # ----------------------------------------------------------------------------------------

@@ -1,4 +1,5 @@
-r"""Chapter 4: sedimentation of a flexible filament, derived with sympy [thesis ch. 4].
+r"""Chapter 4, sections 4.2-4.3: sedimentation of a weakly flexible filament, derived with
+sympy [thesis ch. 4].
 
 Scene: the spheroidal filament :math:`r(s) = 2\sqrt{s(1-s)}` (so :math:`c = \ln(1/\epsilon^2)`
 is constant), weight density :math:`F_g(s)\hat{\boldsymbol y}`, stiffness ``"uniform-material"``
@@ -10,12 +11,14 @@ is constant), weight density :math:`F_g(s)\hat{\boldsymbol y}`, stiffness ``"uni
 The integral operators :math:`S` and :math:`P` of [thesis eq. 4.10-4.11] are applied exactly to
 polynomials (:func:`S_op`, :func:`P_op`): the integrands are a sign times a polynomial in
 :math:`s'`, so splitting the integral at :math:`s' = s` integrates them in closed form. This
-is independent of :mod:`theory.exact_polynomials`, which the implementations use.
+is independent of :mod:`theory.exact_polynomials`, which the implementations use. The
+polynomial helpers here are shared with :mod:`theory.derivations.ch4_buckling` (section 4.4).
 
 Derived here (section 4.2-4.3, weakly flexible filament):
 
 - the fluid force (4.3) from the energy (4.1) (Euler-Lagrange equation); the weight density
-  and stiffness of the spheroid [text after 4.9];
+  and stiffness of the spheroid [text after 4.9], and the stiffness quoted in the
+  conclusion [section 4.5];
 - the tangential and normal projections (4.20)-(4.21) of the slender-body equation (4.8)
   for the straight filament, from the operators (1.11)-(1.12);
 - their Legendre/polynomial solution: (4.22) velocity, (4.23), (4.24), and
@@ -27,22 +30,10 @@ Derived here (section 4.2-4.3, weakly flexible filament):
   speed (-10.21), (4.42)-(4.43) trajectory, (4.44) implicit path, (4.45) drift and its
   maximum, the cloud mean and variance [section 4.3.2].
 
-Section 4.4 (buckling): the base state (4.47)-(4.49); the linearization (4.52)-(4.53) of
-(4.8) about it, with :math:`T_1 = 0`; the Fourier coupling coefficients
-(4.58)-(4.61) as exact integrals over the half filament; (4.62) from (4.53) with the
-large-wavenumber symbols (D.8)-(D.11) averaged by (D.19); the growth rates (4.64)-(4.67),
-the wave speed, :math:`k^*`, :math:`k_m` and :math:`\beta^*` (printed 0.0030); the stiffness
-quoted in the conclusion [section 4.5].
-
 Not derived (recorded with the reason): the tension equation (4.9) and the
 :math:`O(\beta^{-1})` balance (4.30), the starting point of (4.31)-(4.32).
 
-Errata found: (4.52) has :math:`S[T_1]` where the linearization gives :math:`S[T_1']`
-(its conclusion :math:`T_1 = 0` stands); the diagonal of (4.60) has :math:`-16\pi i k` where
-the term :math:`2B_s u_{sss}` gives :math:`-4i(4\pi k)^3`; the slip carries into the imaginary
-(wave) parts of (4.65) (both lines) and (4.67); their real parts, and so
-:math:`k^*, k_m, \beta^*`, are right. The conclusion writes :math:`16 s^2 (1 - s^2)` for
-:math:`16 s^2 (1-s)^2`.
+Erratum found: the conclusion writes :math:`16 s^2 (1 - s^2)` for :math:`16 s^2 (1-s)^2`.
 """
 
 from __future__ import annotations
@@ -56,18 +47,19 @@ from theory import sedimentation as sed
 
 from .registry import formula, not_derived
 
+__all__ = ["A_PRINTED", "HALF", "N_HAT", "T_HAT", "Y_HAT", "H_GENERIC", "P_op", "S_op",
+           "apply_linear", "divided_difference", "epsilon_of", "exact_quotient",
+           "generic_polynomial", "integral01", "poly_integral", "shape_integrals_of",
+           "solve_identity", "solve_tangential", "stiffness_of"]
+
 # ----------------------------------------------------------------------------------------
 # symbols (shared by the derived and the printed forms: matched by name)
 # ----------------------------------------------------------------------------------------
 s = sp.Symbol("s", real=True)
-_sp = sp.Symbol("s_prime", real=True)           # integration variable s'
+s_prime = sp.Symbol("s_prime", real=True)           # integration variable s'
 theta, theta0, theta_t, theta1 = sp.symbols("theta theta0 theta_t theta1", real=True)
 c, A, beta, t = sp.symbols("c A beta t", positive=True)
 X = sp.Symbol("X", real=True)
-epsilon = sp.Symbol("epsilon", positive=True)
-k = sp.Symbol("k", positive=True)                # wavenumber in the growth rates
-k_int, m_int = sp.symbols("k m", integer=True)   # mode indices in the coupling coefficients
-a_k, b_k, uhat_k = sp.symbols("a_k b_k uhat_k")
 HALF = sp.Rational(1, 2)
 
 T_HAT = sp.Matrix([sp.sin(theta), -sp.cos(theta)])   # [thesis eq. 4.13]
@@ -79,7 +71,7 @@ A_PRINTED = {"uniform-material": 3 * (c - sp.Rational(7, 2)) / 80,
              "constant": 11 * (c - sp.Rational(369, 110)) / 420}
 
 
-def _eps(c_value: float) -> float:
+def epsilon_of(c_value: float) -> float:
     """The aspect ratio of a sample's c = ln(1/epsilon^2), for the implementations."""
     return math.exp(-c_value / 2)
 
@@ -96,31 +88,31 @@ def _sample(**values):
 # ----------------------------------------------------------------------------------------
 # exact S and P on polynomials [thesis eq. 4.10-4.11]
 # ----------------------------------------------------------------------------------------
-def _poly_integral(expr, var, lower, upper):
+def poly_integral(expr, var, lower, upper):
     """Definite integral of a polynomial in ``var`` (other symbols are coefficients)."""
     anti = sp.Poly(sp.expand(expr), var).integrate().as_expr()
     return anti.subs(var, upper) - anti.subs(var, lower)
 
 
-def _exact_quotient(numerator, divisor):
+def exact_quotient(numerator, divisor):
     """numerator / divisor as a polynomial in s'; the division must leave no remainder."""
-    q, r = sp.div(sp.expand(numerator), divisor, _sp)
+    q, r = sp.div(sp.expand(numerator), divisor, s_prime)
     if sp.expand(r) != 0:
         raise ArithmeticError("the division is not exact")
     return q
 
 
-def _divided_difference(g):
+def divided_difference(g):
     r""":math:`\Delta g(s, s') = (g(s') - g(s))/(s' - s)`, a polynomial in :math:`s, s'`."""
-    return _exact_quotient(g.subs(s, _sp) - g, _sp - s)
+    return exact_quotient(g.subs(s, s_prime) - g, s_prime - s)
 
 
 @functools.cache
 def _S_monomial(n):
     r""":math:`S[s^n]`: the integrand is :math:`\pm\Delta g(s, s')` for :math:`s' \gtrless s`,
     so :math:`S[g] = \int_s^1 \Delta g\,ds' - \int_0^s \Delta g\,ds'`."""
-    d = _divided_difference(s**n)
-    return sp.expand(_poly_integral(d, _sp, s, 1) - _poly_integral(d, _sp, 0, s))
+    d = divided_difference(s**n)
+    return sp.expand(poly_integral(d, s_prime, s, 1) - poly_integral(d, s_prime, 0, s))
 
 
 @functools.cache
@@ -129,11 +121,11 @@ def _P_monomial(n):
     vanishes at :math:`s' = s`) and :math:`1/|s'-s| = \pm 1/(s - s')` for :math:`s' \lessgtr s`,
     so :math:`P[g] = \int_0^s Q\,ds' - \int_s^1 Q\,ds'`."""
     g = s**n
-    q = _exact_quotient(_divided_difference(g) - sp.diff(g, s).subs(s, _sp), s - _sp)
-    return sp.expand(_poly_integral(q, _sp, 0, s) - _poly_integral(q, _sp, s, 1))
+    q = exact_quotient(divided_difference(g) - sp.diff(g, s).subs(s, s_prime), s - s_prime)
+    return sp.expand(poly_integral(q, s_prime, 0, s) - poly_integral(q, s_prime, s, 1))
 
 
-def _apply_linear(monomial_image, g):
+def apply_linear(monomial_image, g):
     """A linear operator on a polynomial g(s) (other symbols are coefficients), term by term."""
     poly = sp.Poly(sp.expand(g), s)
     return sp.expand(sum(coeff * monomial_image(n) for (n,), coeff in poly.terms()))
@@ -142,27 +134,27 @@ def _apply_linear(monomial_image, g):
 def S_op(g):
     r""":math:`S[g](s) = \int_0^1 (g(s') - g(s))/|s' - s|\,ds'` for a polynomial :math:`g(s)`
     [thesis eq. 4.10], exactly."""
-    return _apply_linear(_S_monomial, g)
+    return apply_linear(_S_monomial, g)
 
 
 def P_op(g):
     r""":math:`P[g](s) = \int_0^1 (\Delta g(s, s') - g_s(s'))/|s' - s|\,ds'` for a polynomial
     :math:`g(s)`, :math:`\Delta g(s, s') = (g(s) - g(s'))/(s - s')` [thesis eq. 4.10-4.11],
     exactly."""
-    return _apply_linear(_P_monomial, g)
+    return apply_linear(_P_monomial, g)
 
 
-def _generic(name, degree):
+def generic_polynomial(name, degree):
     """A polynomial in s of the given degree with symbolic coefficients name0, name1, ..."""
     coeffs = sp.symbols(f"{name}0:{degree + 1}")
     return sum(a * s**i for i, a in enumerate(coeffs)), coeffs
 
 
-def _integral01(expr):
-    return _poly_integral(expr, s, 0, 1)
+def integral01(expr):
+    return poly_integral(expr, s, 0, 1)
 
 
-def _solve_identity(residual, constraints, unknowns):
+def solve_identity(residual, constraints, unknowns):
     """Solve 'residual(s) = 0 for every s' (its coefficients in s) plus the constraints."""
     equations = sp.Poly(sp.expand(residual), s).all_coeffs() + list(constraints)
     solutions = sp.solve(equations, unknowns, dict=True)
@@ -211,10 +203,10 @@ def weight_density():
     r"""Weight per length :math:`\propto r(s)^2` with :math:`\int_0^1 F_g\,ds = -1` (the
     scaling of (4.7)), :math:`r = 2\sqrt{s(1-s)}` [thesis eq. 4.7, text after 4.9]."""
     area = sp.expand(R_SPHEROID**2)
-    return sp.expand(-area / _integral01(area))
+    return sp.expand(-area / integral01(area))
 
 
-def _stiffness(stiffness):
+def stiffness_of(stiffness):
     """B(s): r^4 for a uniform material, 1 for the thesis's simulations [thesis 4.2.2]."""
     return sp.expand(R_SPHEROID**4) if stiffness == "uniform-material" else sp.Integer(1)
 
@@ -223,7 +215,7 @@ def _stiffness(stiffness):
          printed=lambda: 16 * s**2 * (1 - s) ** 2)
 def stiffness_uniform_material():
     r""":math:`B = EI \propto r^4` [thesis text after eq. 4.1 and 4.9]."""
-    return _stiffness("uniform-material")
+    return stiffness_of("uniform-material")
 
 
 @formula("sec. 4.5", "stiffness B of the spheroid quoted in the conclusion",
@@ -233,7 +225,7 @@ def stiffness_uniform_material():
               "the text after 4.9 and 4.46 has it right)")
 def stiffness_in_conclusion():
     r"""The conclusion restates :math:`B(s) = r(s)^4` [thesis section 4.5]."""
-    return _stiffness("uniform-material")
+    return stiffness_of("uniform-material")
 
 
 # ----------------------------------------------------------------------------------------
@@ -257,15 +249,15 @@ def _straight_filament_velocity(T, M, Fg):
     local = ((c + 1) * sp.eye(2) + (c - 3) * tt) * f                 # (1.11), x_s = t
     # (1.12): r(s, s') = (s - s') t, so r r^T / |r|^2 = t t^T and |r| = |s - s'|:
     # the kernel (I + t t^T)(f(s') - f(s))/|s - s'| integrates to (I + t t^T) S[f].
-    r = (s - _sp) * t_b
+    r = (s - s_prime) * t_b
     rr = (r * r.T / (r.T * r)[0]).applyfunc(sp.cancel)
     nonlocal_ = (sp.eye(2) + rr) * f.applyfunc(S_op)
     return [sp.expand(v) for v in -local - nonlocal_]
 
 
-_T_GEN, _ = _generic("tau", 4)      # a generic tension polynomial
-_M_GEN, _ = _generic("mu", 4)       # a generic (B u_ss)_ss
-_FG_GEN, _ = _generic("f", 2)       # a generic weight density
+_T_GEN, _ = generic_polynomial("tau", 4)      # a generic tension polynomial
+_M_GEN, _ = generic_polynomial("mu", 4)       # a generic (B u_ss)_ss
+_FG_GEN, _ = generic_polynomial("f", 2)       # a generic weight density
 
 
 @formula("4.20-4.21", "tangential and normal projections of (4.8), straight filament",
@@ -283,13 +275,13 @@ def straight_filament_projections():
     return sp.Matrix(_straight_filament_velocity(_T_GEN, _M_GEN, _FG_GEN))
 
 
-def _solve_tangential(total, degree=4):
+def solve_tangential(total, degree=4):
     r"""Solve :math:`U = 2(c-1) g + 2 S[g]` (U constant) with :math:`\int_0^1 g = ` total
     for :math:`U` and a polynomial :math:`g` (Legendre modes: :math:`(c - 1 + \lambda_n)
     g_n = 0` for :math:`n \ge 1`)."""
-    g, coeffs = _generic("g", degree)
+    g, coeffs = generic_polynomial("g", degree)
     U = sp.Symbol("U")
-    sol = _solve_identity(U - 2 * (c - 1) * g - 2 * S_op(g), [_integral01(g) - total],
+    sol = solve_identity(U - 2 * (c - 1) * g - 2 * S_op(g), [integral01(g) - total],
                           [U, *coeffs])
     return sp.simplify(sol[U]), sp.simplify(g.subs(sol))
 
@@ -297,10 +289,10 @@ def _solve_tangential(total, degree=4):
 def _solve_normal(total, degree=4):
     r"""Solve :math:`V + (s - 1/2)\theta_t = -(c+1) w - S[w]` with :math:`\int_0^1 w = ` total
     for :math:`V` and a polynomial :math:`w`, :math:`\theta_t` left free."""
-    w, coeffs = _generic("w", degree)
+    w, coeffs = generic_polynomial("w", degree)
     V = sp.Symbol("V")
-    sol = _solve_identity(V + (s - HALF) * theta_t + (c + 1) * w + S_op(w),
-                          [_integral01(w) - total], [V, *coeffs])
+    sol = solve_identity(V + (s - HALF) * theta_t + (c + 1) * w + S_op(w),
+                          [integral01(w) - total], [V, *coeffs])
     return sp.simplify(sol[V]), sp.simplify(w.subs(sol))
 
 
@@ -310,8 +302,8 @@ def _leading_order():
     - F_g\sin\theta`. The end conditions fix the means: :math:`T(0) = T(1) = 0` (free ends,
     4.5) gives :math:`\int g = -\cos\theta\int F_g`, and :math:`(Bu_{ss})_s = 0` at the ends
     (4.5 at leading order) gives :math:`\int w = -\sin\theta\int F_g`."""
-    weight = _integral01(weight_density())            # = -1
-    U, g = _solve_tangential(-sp.cos(theta) * weight)
+    weight = integral01(weight_density())            # = -1
+    U, g = solve_tangential(-sp.cos(theta) * weight)
     V, w = _solve_normal(-sp.sin(theta) * weight)
     return U, g, V, w
 
@@ -319,7 +311,7 @@ def _leading_order():
 @formula("4.22", "leading-order velocity U^(0) (x, y components)",
          printed=lambda: 2 * (c - 1) * sp.cos(theta) * T_HAT - (c + 1) * sp.sin(theta) * N_HAT,
          samples=[_sample(theta="7/10", c=9), _sample(theta="-2", c="23/2")],
-         implementation=lambda p: sed.leading_order_velocity(p["theta"], _eps(p["c"])))
+         implementation=lambda p: sed.leading_order_velocity(p["theta"], epsilon_of(p["c"])))
 def leading_order_velocity():
     r"""Start: (4.20)-(4.21) solved in the polynomial (Legendre) basis, :math:`S[\mathcal L_n]
     = \lambda_n\mathcal L_n`; :math:`\boldsymbol U^{(0)} = U^{(0)}\hat{\boldsymbol t}
@@ -346,10 +338,10 @@ def normal_force_balance():
 def no_fast_rotation():
     r"""Multiply (4.24) by :math:`s - 1/2` and integrate, with :math:`N = B u_{ss}` a generic
     polynomial obeying :math:`N = N_s = 0` at both ends (4.4, 4.5) [thesis text after 4.25]."""
-    q, _ = _generic("q", 2)
+    q, _ = generic_polynomial("q", 2)
     N = s**2 * (1 - s) ** 2 * q            # the general polynomial with those end conditions
     lhs = sp.diff(N, s, 2) - (weight_density() + 1) * sp.sin(theta)
-    balance = _integral01((s - HALF) * (lhs - normal_force_balance()))
+    balance = integral01((s - HALF) * (lhs - normal_force_balance()))
     return sp.solve(balance, theta_t)[0]
 
 
@@ -361,7 +353,7 @@ def leading_order_tension():
     r"""Integrate (4.23) from the free end :math:`T(0) = 0`; :math:`T(1) = 0` follows
     [thesis eq. 4.23, 4.25]."""
     Ts = tangential_force_balance() + weight_density() * sp.cos(theta)
-    T = sp.integrate(Ts.subs(s, _sp), (_sp, 0, s))
+    T = sp.integrate(Ts.subs(s, s_prime), (s_prime, 0, s))
     if sp.simplify(T.subs(s, 1)) != 0:
         raise ArithmeticError("the tension does not vanish at the leading end")
     return sp.factor(T)
@@ -374,8 +366,8 @@ def bending_moment():
     [thesis eq. 4.24, 4.26-4.27]."""
     N_ss = (weight_density() + 1) * sp.sin(theta) + normal_force_balance().subs(
         theta_t, no_fast_rotation())
-    N_s = sp.integrate(N_ss.subs(s, _sp), (_sp, 0, s))
-    N = sp.integrate(N_s.subs(s, _sp), (_sp, 0, s))
+    N_s = sp.integrate(N_ss.subs(s, s_prime), (s_prime, 0, s))
+    N = sp.integrate(N_s.subs(s, s_prime), (s_prime, 0, s))
     if sp.simplify(N.subs(s, 1)) != 0 or sp.simplify(N_s.subs(s, 1)) != 0:
         raise ArithmeticError("the end conditions at s = 1 are not met")
     return sp.factor(N / sp.sin(theta))
@@ -384,9 +376,9 @@ def bending_moment():
 @sp.cacheit
 def _shape(stiffness):
     r"""h from :math:`B h_{ss}` with :math:`h(1/2) = h_s(1/2) = 0` [thesis eq. 4.27-4.28]."""
-    h_ss = sp.cancel(bending_moment() / _stiffness(stiffness))
-    h_s = sp.integrate(h_ss.subs(s, _sp), (_sp, HALF, s))
-    return sp.expand(sp.integrate(h_s.subs(s, _sp), (_sp, HALF, s)))
+    h_ss = sp.cancel(bending_moment() / stiffness_of(stiffness))
+    h_s = sp.integrate(h_ss.subs(s, s_prime), (s_prime, HALF, s))
+    return sp.expand(sp.integrate(h_s.subs(s, s_prime), (s_prime, HALF, s)))
 
 
 @formula("4.29", "shape h, uniform-material B = r^4",
@@ -408,15 +400,15 @@ def shape_constant():
     return _shape("constant")
 
 
-def _integrals(h):
+def shape_integrals_of(h):
     r""":math:`(I_1, I_2, I_3)` of a polynomial shape by their definitions
     [thesis eq. 4.33-4.35]."""
-    return (_integral01((1 - 6 * s + 6 * s**2) * h),
-            _integral01((s - HALF) * sp.diff(h, s)),
-            _integral01((s - HALF) * P_op(h)))
+    return (integral01((1 - 6 * s + 6 * s**2) * h),
+            integral01((s - HALF) * sp.diff(h, s)),
+            integral01((s - HALF) * P_op(h)))
 
 
-_H_GEN, _ = _generic("h", 6)        # a generic shape polynomial
+H_GENERIC, _ = generic_polynomial("h", 6)        # a generic shape polynomial
 
 
 def _rotation_A(I1, I2, I3):
@@ -425,16 +417,16 @@ def _rotation_A(I1, I2, I3):
 
 
 @formula("4.31-4.32", "slow rotation rate theta_tau + theta_t^(1), any shape h",
-         printed=lambda: _rotation_A(*_integrals(_H_GEN)) / 2 * sp.sin(2 * theta))
+         printed=lambda: _rotation_A(*shape_integrals_of(H_GENERIC)) / 2 * sp.sin(2 * theta))
 def slow_rotation_rate():
     r"""Start: (4.30) with :math:`T^{(0)}` (4.25), :math:`u = h\sin\theta` for a generic
     polynomial :math:`h`, :math:`N_1 = B u_{1,ss}` generic with :math:`N_1 = N_{1,s} = 0` at
     the ends and :math:`\theta^{(1)}` free; multiply by :math:`s - 1/2`, integrate and solve
     for :math:`\theta_\tau^{(0)} + \theta_t^{(1)}` [thesis eq. 4.30-4.35]."""
     rate, V1 = sp.symbols("R V1")
-    q, _ = _generic("q", 2)
+    q, _ = generic_polynomial("q", 2)
     N1 = s**2 * (1 - s) ** 2 * q
-    u = _H_GEN * sp.sin(theta)
+    u = H_GENERIC * sp.sin(theta)
     T0 = leading_order_tension()
     Fg = weight_density()
     W = sp.diff(T0 * sp.diff(u, s), s) - sp.diff(N1, s, 2) + theta1 * sp.cos(theta) * Fg
@@ -442,7 +434,7 @@ def slow_rotation_rate():
     rhs = ((c + 1) * W + (c - 3) * u_s * sp.cos(theta) + S_op(W)
            + sp.cos(theta) * S_op(u_s) + sp.cos(theta) * P_op(u))
     lhs = V1 + (s - HALF) * rate
-    moment = _integral01(sp.expand((s - HALF) * (lhs - rhs)))
+    moment = integral01(sp.expand((s - HALF) * (lhs - rhs)))
     return sp.expand(sp.solve(moment, rate)[0])
 
 
@@ -459,7 +451,7 @@ def _register_integrals(stiffness):
                  implementation=lambda p, st=stiffness, i=i: float(sed.shape_integrals(st)[i]))
         def shape_integral(st=stiffness, i=i):
             """I_i of the shape h of (4.29) or (4.37) by its definition (4.33)-(4.35)."""
-            return _integrals(_shape(st))[i]
+            return shape_integrals_of(_shape(st))[i]
 
 
 _register_integrals("uniform-material")
@@ -467,13 +459,13 @@ _register_integrals("constant")
 
 
 def _A(stiffness):
-    return sp.expand(_rotation_A(*_integrals(_shape(stiffness))))
+    return sp.expand(_rotation_A(*shape_integrals_of(_shape(stiffness))))
 
 
 @formula("4.36", "rotation coefficient A, uniform-material (text after 4.36)",
          printed=lambda: A_PRINTED["uniform-material"],
          samples=[{"c": "9"}, {"c": "23/2"}],
-         implementation=lambda p: sed.rotation_coefficient(_eps(p["c"]), "uniform-material"))
+         implementation=lambda p: sed.rotation_coefficient(epsilon_of(p["c"]), "uniform-material"))
 def rotation_coefficient_uniform_material():
     r""":math:`A = 12((c-1)I_1 + (c-5)I_2 + I_3)` with the shape (4.29) [thesis eq. 4.32, 4.36]."""
     return _A("uniform-material")
@@ -482,7 +474,7 @@ def rotation_coefficient_uniform_material():
 @formula("4.37", "rotation coefficient A, constant B (text after 4.37)",
          printed=lambda: A_PRINTED["constant"],
          samples=[{"c": "9"}, {"c": "23/2"}],
-         implementation=lambda p: sed.rotation_coefficient(_eps(p["c"]), "constant"))
+         implementation=lambda p: sed.rotation_coefficient(epsilon_of(p["c"]), "constant"))
 def rotation_coefficient_constant():
     r""":math:`A = 12((c-1)I_1 + (c-5)I_2 + I_3)` with the shape (4.37) [thesis eq. 4.32, 4.37]."""
     return _A("constant")
@@ -530,7 +522,7 @@ _TRAJECTORY_SAMPLES = [_sample(t="3/2", theta0="2/5", beta=2, c=9),
 def _trajectory_implementation(function, index=None):
     """Call a theory.sedimentation trajectory function at a sample (uniform-material A)."""
     def call(p):
-        out = function(p["t"], p["theta0"], p["beta"], _eps(p["c"]), "uniform-material")
+        out = function(p["t"], p["theta0"], p["beta"], epsilon_of(p["c"]), "uniform-material")
         return out if index is None else out[index]
     return call
 
@@ -538,7 +530,7 @@ def _trajectory_implementation(function, index=None):
 @formula("4.38", "rotation rate theta_t on the single time t",
          printed=lambda: A / (2 * beta) * sp.sin(2 * theta),
          samples=[_sample(theta="7/10", beta=2, c=9), _sample(theta="-2", beta="1/3", c="23/2")],
-         implementation=lambda p: sed.rotation_rate(p["theta"], p["beta"], _eps(p["c"]),
+         implementation=lambda p: sed.rotation_rate(p["theta"], p["beta"], epsilon_of(p["c"]),
                                                     "uniform-material"))
 def rotation_rate():
     r"""Start: (4.36), :math:`\theta_\tau = (A/2)\sin 2\theta` (the secular condition on
@@ -598,7 +590,7 @@ def vertical_velocity():
 
 @formula("4.41", "terminal vertical velocity V_y(t -> oo) (text after 4.45)",
          printed=lambda: -(c + 1), samples=[_sample(c=9), _sample(c="23/2")],
-         implementation=lambda p: sed.velocities(1e6, 0.3, 1.0, _eps(p["c"]),
+         implementation=lambda p: sed.velocities(1e6, 0.3, 1.0, epsilon_of(p["c"]),
                                                  "uniform-material")[1])
 def terminal_vertical_velocity():
     r"""The limit :math:`t \to \infty` of (4.41) (A > 0) [thesis text after eq. 4.45]."""
@@ -630,7 +622,8 @@ def _time_integral(velocity, upper):
          samples=[_sample(t="3/2", theta0="2/5", beta=2, c=9),
                   _sample(t="7", theta0="11/10", beta="1/2", c="23/2")],
          implementation=lambda p: math.tan(
-             sed.trajectory(p["t"], p["theta0"], p["beta"], _eps(p["c"]), "uniform-material")[0]
+             sed.trajectory(p["t"], p["theta0"], p["beta"], epsilon_of(p["c"]),
+                            "uniform-material")[0]
              * p["A"] / (p["beta"] * (p["c"] - 3)) + p["theta0"]))
 def trajectory_x():
     r""":math:`X = \int_0^t U_x\,dt'` from (4.40); the printed relation's left side
@@ -660,7 +653,7 @@ def trajectory_y():
          implementation=lambda p: (
              math.tan(p["theta0"]) ** ((p["c"] + 1) / (p["c"] - 3)) * math.sin(p["theta0"])
              * math.exp(-p["A"] * sed.trajectory_depth(p["X"], p["theta0"], p["beta"],
-                                                       _eps(p["c"]), "uniform-material")
+                                                       epsilon_of(p["c"]), "uniform-material")
                         / (p["beta"] * (p["c"] - 3)))))
 def implicit_path():
     r"""Along the path :math:`dY/dq = V_y/q_t` with :math:`q = \tan\theta`, :math:`q_t =
@@ -686,7 +679,7 @@ def implicit_path():
          printed=lambda: beta * (c - 3) / A * (sp.pi / 2 - theta0),
          samples=[_sample(theta0="2/5", beta=2, c=9), _sample(theta0="11/10", beta="1/2",
                                                                c="23/2")],
-         implementation=lambda p: sed.terminal_drift(p["beta"], p["theta0"], _eps(p["c"]),
+         implementation=lambda p: sed.terminal_drift(p["beta"], p["theta0"], epsilon_of(p["c"]),
                                                      "uniform-material"))
 def terminal_drift():
     r""":math:`X(\infty) = \int_0^\infty U_x\,dt` from (4.40), :math:`0 < \theta_0 < \pi/2`
@@ -715,7 +708,7 @@ _CLOUD_SAMPLES = [_sample(beta=2, c=9), _sample(beta="1/2", c="23/2")]
 
 @formula("sec. 4.3.2", "cloud: mean drift",
          printed=lambda: (sp.pi - 2) * beta * (c - 3) / (2 * A), samples=_CLOUD_SAMPLES,
-         implementation=lambda p: sed.cloud_drift_mean(p["beta"], _eps(p["c"]),
+         implementation=lambda p: sed.cloud_drift_mean(p["beta"], epsilon_of(p["c"]),
                                                        "uniform-material"))
 def cloud_mean():
     r"""Mean of (4.45) over orientations with density :math:`\sin\theta_0` on
@@ -725,449 +718,8 @@ def cloud_mean():
 
 @formula("sec. 4.3.2", "cloud: variance of the drift",
          printed=lambda: (sp.pi - 3) * beta**2 * (c - 3) ** 2 / A**2, samples=_CLOUD_SAMPLES,
-         implementation=lambda p: sed.cloud_drift_variance(p["beta"], _eps(p["c"]),
+         implementation=lambda p: sed.cloud_drift_variance(p["beta"], epsilon_of(p["c"]),
                                                            "uniform-material"))
 def cloud_variance():
     r"""Second moment minus the squared mean [thesis section 4.3.2]."""
     return sp.simplify(_cloud_moment(2) - _cloud_moment(1) ** 2)
-
-
-# ----------------------------------------------------------------------------------------
-# base state of the vertical filament [thesis 4.4.1, eq. 4.47-4.49]
-# ----------------------------------------------------------------------------------------
-@sp.cacheit
-def _base_state():
-    r"""(4.47) with (4.48): :math:`U = 2(c-1) g + 2S[g]`, :math:`g = T_s - F_g`,
-    :math:`\int g = -\int F_g` (T vanishes at both ends)."""
-    return _solve_tangential(-_integral01(weight_density()))
-
-
-@formula("4.47", "base-state speed U", printed=lambda: 2 * (c - 1),
-         samples=[{"c": "9"}, {"c": "23/2"}],
-         implementation=lambda p: sed.base_state_speed(_eps(p["c"])))
-def base_state_speed():
-    r"""Legendre projection of (4.47) [thesis eq. 4.47-4.48, text after]."""
-    return _base_state()[0]
-
-
-@formula("4.47", "base state T_s - F_g (text after 4.48)", printed=lambda: sp.Integer(1))
-def base_state_balance():
-    r"""Legendre projection of (4.47) [thesis text after eq. 4.48]."""
-    return _base_state()[1]
-
-
-@formula("4.49", "base-state tension T_0", printed=lambda: s * (1 - s) * (1 - 2 * s),
-         samples=[{"s": "3/10"}, {"s": "4/5"}],
-         implementation=lambda p: sed.base_state_tension(p["s"]))
-def base_state_tension():
-    r"""Integrate :math:`T_s = 1 + F_g` from :math:`T(0) = 0`; :math:`T(1) = 0` follows
-    [thesis eq. 4.48-4.49]."""
-    T = sp.integrate((base_state_balance() + weight_density()).subs(s, _sp), (_sp, 0, s))
-    if sp.simplify(T.subs(s, 1)) != 0:
-        raise ArithmeticError("the base tension does not vanish at the leading end")
-    return sp.factor(T)
-
-
-# ----------------------------------------------------------------------------------------
-# linear perturbations of the base state [thesis eq. 4.50-4.53]
-# ----------------------------------------------------------------------------------------
-_U_GEN, _ = _generic("v", 5)                      # a generic perturbation u(s)
-_B_GEN, _ = _generic("b", 2)                      # a generic stiffness B(s)
-_Q_GEN, _ = _generic("r", 2)
-_T1_GEN = s * (1 - s) * _Q_GEN                    # a generic T_1 with T_1(0) = T_1(1) = 0
-X_HAT = sp.Matrix([1, 0])
-
-
-@sp.cacheit
-def _linearized_velocity():
-    r"""O(:math:`\varepsilon`) part of :math:`-\Lambda[f] - K[f]` (1.11)-(1.12), (4.46) for
-    :math:`\boldsymbol x = -(s - 1/2)\hat{\boldsymbol y} + \varepsilon u\hat{\boldsymbol x}`
-    (4.50; the translation does not enter), :math:`T = T_0 + \varepsilon T_1` (4.51).
-
-    In (1.12) :math:`|\boldsymbol r|^2 = (s - s')^2(1 + \varepsilon^2 \Delta u^2)`, so to this
-    order :math:`|\boldsymbol r| = |s - s'|` and :math:`\hat{\boldsymbol r} =
-    \pm\boldsymbol r/(s - s')`, :math:`\boldsymbol r/(s - s') = \varepsilon\Delta u\,
-    \hat{\boldsymbol x} - \hat{\boldsymbol y}` (a polynomial); the integrand is
-    :math:`\pm J/(s - s')` for :math:`s' \lessgtr s`, with a polynomial numerator divisible
-    by :math:`s - s'`."""
-    eps = sp.Symbol("varepsilon")
-    x = sp.Matrix([eps * _U_GEN, -(s - HALF)])
-    T = base_state_tension() + eps * _T1_GEN
-    x_s = x.diff(s)
-    f = (-weight_density() * Y_HAT - (T * x_s).diff(s)
-         + beta * (_B_GEN * x.diff(s, 2)).diff(s, 2))                          # (4.46)
-    local = ((c + 1) * sp.eye(2) + (c - 3) * x_s * x_s.T) * f                 # (1.11)
-    r_over = sp.Matrix([eps * _divided_difference(_U_GEN), -1])               # r / (s - s')
-    J = (sp.eye(2) + r_over * r_over.T) * f.subs(s, _sp) - (sp.eye(2) + x_s * x_s.T) * f
-    J1 = J.diff(eps).subs(eps, 0).applyfunc(lambda e: _exact_quotient(e, s - _sp))
-    nonlocal_ = J1.applyfunc(lambda e: _poly_integral(e, _sp, 0, s) - _poly_integral(e, _sp, s, 1))
-    return (-local.diff(eps).subs(eps, 0) - nonlocal_).applyfunc(sp.expand)
-
-
-@formula("4.52", "vertical balance at O(varepsilon), y . (Lambda + K)[f]",
-         printed=lambda: 2 * (c - 1) * sp.diff(_T1_GEN, s) + 2 * S_op(_T1_GEN),
-         samples=[{"s": "3/10", "c": "9", "r0": "1", "r1": "-2", "r2": "1/3"},
-                  {"s": "4/5", "c": "23/2", "r0": "-1/2", "r1": "0", "r2": "2"}],
-         simplify=False,  # an erratum: simplify cannot succeed
-         note="S[T_1] for S[T_1'] (the operator acts on the force T_1', as in 4.47); the "
-              "conclusion T_1 = 0 is unaffected")
-def vertical_balance():
-    r"""The :math:`\hat{\boldsymbol y}` component of (4.8) at O(:math:`\varepsilon`): no
-    vertical perturbation velocity, so :math:`0 = \hat{\boldsymbol y}\cdot(\Lambda + K)[f]`
-    (the sign convention of 4.47) [thesis eq. 4.52]."""
-    return -_linearized_velocity()[1]
-
-
-@formula("4.52", "tension perturbation T_1 (text after 4.52)", printed=lambda: sp.Integer(0))
-def tension_perturbation():
-    r"""The derived balance (4.52) must vanish for every :math:`s`; for the generic
-    :math:`T_1 = s(1-s)(r_0 + r_1 s + r_2 s^2)` only :math:`T_1 = 0` does
-    [thesis text after 4.52]."""
-    coefficients = _generic("r", 2)[1]
-    solution = _solve_identity(vertical_balance(), [], coefficients)
-    return sp.expand(_T1_GEN.subs(solution))
-
-
-@formula("4.53", "perturbation dynamics u_t",
-         printed=lambda: (c + 1) * (sp.diff(s * (1 - s) * (1 - 2 * s) * sp.diff(_U_GEN, s), s)
-                                    - beta * sp.diff(_B_GEN * sp.diff(_U_GEN, s, 2), s, 2))
-         + (c - 3) * sp.diff(_U_GEN, s)
-         + S_op(sp.diff(s * (1 - s) * (1 - 2 * s) * sp.diff(_U_GEN, s), s)
-                - beta * sp.diff(_B_GEN * sp.diff(_U_GEN, s, 2), s, 2) + sp.diff(_U_GEN, s))
-         + P_op(_U_GEN))
-def perturbation_dynamics():
-    r"""The :math:`\hat{\boldsymbol x}` component of (4.8) at O(:math:`\varepsilon`),
-    :math:`u_t`, for generic polynomials :math:`u`, :math:`B` and :math:`T_1`
-    [thesis eq. 4.53]."""
-    return _linearized_velocity()[0]
-
-
-# ----------------------------------------------------------------------------------------
-# Fourier coupling coefficients on a half filament [thesis eq. 4.56-4.61]
-# ----------------------------------------------------------------------------------------
-HALVES = {"trailing": (0, HALF), "leading": (HALF, 1)}
-
-
-def _operator_symbol(operator, q):
-    r"""p(s) with operator[e^{iqs}] = p(s) e^{iqs}: the tension term :math:`(T_0 u_s)_s` or the
-    bending term :math:`(B u_{ss})_{ss}` [thesis eq. 4.57]."""
-    u = sp.exp(sp.I * q * s)
-    if operator == "tension":
-        applied = sp.diff(base_state_tension() * sp.diff(u, s), s)
-    else:
-        applied = sp.diff(_stiffness(operator) * sp.diff(u, s, 2), s, 2)
-    return sp.expand(applied / u)
-
-
-_D = sp.Symbol("d", integer=True, nonzero=True)     # m - k for the off-diagonal terms
-
-
-@functools.cache
-def _oscillatory_moment(n, half):
-    r""":math:`2\int_{half} s^n e^{4\pi i d s}\,ds` for an integer :math:`d \ne 0`
-    (:math:`e^{2\pi i d} = 1`)."""
-    return 2 * sp.integrate(s**n * sp.exp(4 * sp.pi * sp.I * _D * s), (s, *HALVES[half]))
-
-
-@functools.cache
-def _coupling(operator, half, diagonal):
-    r"""Coefficient of :math:`e^{4\pi iks}` in the half-interval series (4.56) of operator
-    :math:`[e^{4\pi ims}]`: :math:`2\int_{half} p_m(s)\, e^{4\pi i(m-k)s}\,ds`; on the
-    diagonal a polynomial integral, off it integrated with :math:`d = m - k`
-    [thesis eq. 4.56-4.58]."""
-    p = _operator_symbol(operator, 4 * sp.pi * m_int)
-    if diagonal:
-        return sp.expand(2 * _poly_integral(p.subs(m_int, k_int), s, *HALVES[half]))
-    value = _apply_linear(lambda n: _oscillatory_moment(n, half), p)
-    return sp.factor(value.subs(_D, m_int - k_int))
-
-
-_COUPLING_SAMPLES = [{"k": "2", "m": "5"}, {"k": "-3", "m": "1"}]
-
-
-@formula("4.58", "tension coupling a_kk (diagonal, trailing half)",
-         printed=lambda: -(sp.pi * k_int) ** 2, samples=[{"k": "3"}, {"k": "-2"}],
-         implementation=lambda p: sed.tension_coupling(p["k"], p["k"], "trailing"))
-def tension_coupling_diagonal():
-    r"""Diagonal of (4.57) for :math:`T_0 = s(1-s)(1-2s)` (4.49) [thesis eq. 4.58]."""
-    return _coupling("tension", "trailing", diagonal=True)
-
-
-@formula("4.58", "tension coupling a_km, m != k (trailing half)",
-         printed=lambda: 3 * k_int * m_int * (-sp.I + (m_int - k_int) * sp.pi)
-         / (sp.pi * (m_int - k_int) ** 3),
-         samples=_COUPLING_SAMPLES,
-         implementation=lambda p: sed.tension_coupling(p["k"], p["m"], "trailing"))
-def tension_coupling_off_diagonal():
-    r"""Off-diagonal of (4.57) for :math:`T_0` (4.49) [thesis eq. 4.58]."""
-    return _coupling("tension", "trailing", diagonal=False)
-
-
-@formula("4.59", "bending coupling, B = 1: (b_kk, b_km for m != k)",
-         printed=lambda: ((4 * sp.pi * k_int) ** 4, sp.Integer(0)),
-         samples=_COUPLING_SAMPLES,
-         implementation=lambda p: (sed.bending_coupling(p["k"], p["k"], "trailing", "constant"),
-                                   sed.bending_coupling(p["k"], p["m"], "trailing", "constant")))
-def bending_coupling_constant():
-    r""":math:`(B u_{ss})_{ss} = u_{ssss}` in (4.57) [thesis eq. 4.59]."""
-    return (_coupling("constant", "trailing", diagonal=True),
-            _coupling("constant", "trailing", diagonal=False))
-
-
-@formula("4.60", "bending coupling b_kk, B = r^4 (diagonal, trailing half)",
-         printed=lambda: 8 * ((4 * sp.pi * k_int) ** 4 / 15 - 2 * sp.pi * sp.I * k_int),
-         samples=[{"k": "1"}, {"k": "-3"}],
-         implementation=lambda p: sed.bending_coupling(p["k"], p["k"], "trailing",
-                                                       "uniform-material"),
-         simplify=False,  # an erratum: simplify cannot succeed
-         note="imaginary part -16 pi i k = -4i(4 pi k) should be -4i(4 pi k)^3 (from 2 B_s u_sss, "
-              "2 int_0^1/2 B_s ds = 2): an exponent slip")
-def bending_coupling_diagonal():
-    r"""Diagonal of (4.57) for :math:`B = 16 s^2(1-s)^2`: :math:`(Bu_{ss})_{ss} = Bu_{ssss}
-    + 2B_su_{sss} + B_{ss}u_{ss}` [thesis eq. 4.60]."""
-    return _coupling("uniform-material", "trailing", diagonal=True)
-
-
-@formula("4.61", "bending coupling C(k, m) = -b_km, B = r^4 (trailing half)",
-         printed=lambda: 128 * (m_int**4 * (3 + 3 * sp.I * (m_int - k_int) * sp.pi
-                                            + sp.I * (m_int - k_int) ** 3 * sp.pi**3)
-                                / (m_int - k_int) ** 4
-                                - 3 * m_int**2 * (m_int + k_int) * (1 + sp.I * (m_int - k_int)
-                                                                    * sp.pi)
-                                / (m_int - k_int) ** 3),
-         samples=_COUPLING_SAMPLES,
-         implementation=lambda p: -sed.bending_coupling(p["k"], p["m"], "trailing",
-                                                        "uniform-material"))
-def bending_coupling_off_diagonal():
-    r"""Off-diagonal of (4.57) for :math:`B = r^4`; (4.60) writes it as :math:`-C(k, m)`
-    [thesis eq. 4.60-4.61]."""
-    return -_coupling("uniform-material", "trailing", diagonal=False)
-
-
-# ----------------------------------------------------------------------------------------
-# the evolution equation and the growth rates [thesis eq. 4.62-4.67, appendix D]
-# ----------------------------------------------------------------------------------------
-@functools.cache
-def _mean_symbol_S(half):
-    r"""Large-wavenumber symbol of :math:`S_I` at :math:`q = 4\pi k` (D.8, D.10) with
-    :math:`\ln((s - a)(b - s))` replaced by its mean over the half :math:`(a, b)` (D.19):
-    both logarithms average to :math:`\frac{1}{w}\int_0^w \ln x\,dx`, :math:`w = b - a`."""
-    lower, upper = HALVES[half]
-    mean = 2 * _mean_log(upper - lower)
-    return -2 * sp.EulerGamma - 2 * sp.log(4 * sp.pi * k) - mean
-
-
-@functools.cache
-def _mean_log(width):
-    x = sp.Symbol("x", positive=True)
-    return sp.expand_log(sp.integrate(sp.log(x), (x, 0, width)) / width, force=True)
-
-
-def _fourier_rhs(half):
-    r"""Right side of (4.53) on :math:`e^{4\pi iks}`: :math:`(T_0u_s)_s \to a_k`,
-    :math:`(Bu_{ss})_{ss} \to b_k`, :math:`u_s \to 4\pi ik\hat u_k`, :math:`S \to` the mean
-    symbol and :math:`P[u] \approx 2u_s` (D.9, D.11)."""
-    lam = _mean_symbol_S(half)
-    u_s = 4 * sp.pi * sp.I * k * uhat_k
-    elastic = a_k - beta * b_k
-    return (c + 1) * elastic + (c - 3) * u_s + lam * (elastic + u_s) + 2 * u_s
-
-
-@formula("4.62", "Fourier evolution equation uhat_k'(t)",
-         printed=lambda: (c + 1) * (a_k - beta * b_k) + (c - 1) * 4 * sp.pi * sp.I * k * uhat_k
-         - 2 * sp.log(2 * sp.pi * k * sp.exp(-(1 - sp.EulerGamma)))
-         * (a_k - beta * b_k + 4 * sp.pi * sp.I * k * uhat_k),
-         samples=[{"c": "9", "beta": "1/1000", "k": "3", "a_k": "2", "b_k": "-1/3",
-                   "uhat_k": "5/7"},
-                  {"c": "23/2", "beta": "1/30", "k": "17/2", "a_k": "-3", "b_k": "1/9",
-                   "uhat_k": "-2"}])
-def fourier_evolution():
-    r"""Start: (4.53) with the large-wavenumber symbols of appendix D (D.8-D.11, D.19)
-    [thesis eq. 4.53-4.57, 4.62]."""
-    return sp.expand(_fourier_rhs("trailing"))
-
-
-def _diagonal_coefficients(half, stiffness):
-    """(a_kk, b_kk) at the wavenumber k (the diagonal integrals are polynomials in k)."""
-    a = _coupling("tension", half, diagonal=True).subs(k_int, k)
-    b = _coupling(stiffness, half, diagonal=True).subs(k_int, k)
-    return a, b
-
-
-@sp.cacheit
-def _growth_rate(half, stiffness):
-    r""":math:`\sigma(k)`: (4.62) on one mode, couplings dropped (4.63), with the half's own
-    mean symbol; returns (sigma, tension log factor, wave log factor)."""
-    a, b = _diagonal_coefficients(half, stiffness)
-    rhs = _fourier_rhs(half).subs({a_k: a * uhat_k, b_k: b * uhat_k})
-    sigma = sp.expand(rhs / uhat_k)
-    lam = _mean_symbol_S(half)
-    return sigma, c + 1 + lam, c - 1 + lam
-
-
-def _approximate(half, stiffness):
-    r"""The thesis's approximate forms: both log factors :math:`c + 1 + \bar\Lambda` and
-    :math:`c - 1 + \bar\Lambda` replaced by :math:`c - \ln k^2 = \ln(1/(\epsilon^2k^2))`,
-    dropping their O(1) constants."""
-    sigma, log_tension, log_wave = _growth_rate(half, stiffness)
-    L = sp.Symbol("L")
-    for factor in (log_tension, log_wave):
-        dropped = sp.expand(sp.expand_log(factor - (c - 2 * sp.log(k)), force=True))
-        if dropped.has(k) or dropped.has(c):
-            raise ArithmeticError("the dropped part depends on k or c")
-    a, b = _diagonal_coefficients(half, stiffness)
-    approx = L * (a - beta * b) + 4 * sp.pi * sp.I * k * L
-    # the full rate has exactly this structure with the two log factors:
-    full = log_tension * (a - beta * b) + 4 * sp.pi * sp.I * k * log_wave
-    if sp.expand(full - sigma) != 0:
-        raise ArithmeticError("the growth rate does not have the expected structure")
-    return sp.expand(approx.subs(L, sp.log(1 / (epsilon**2 * k**2))))
-
-
-_SIGMA_SAMPLES = [{"k": "3", "beta": "1/1000", "c": "9"}, {"k": "8", "beta": "1/5000",
-                                                             "c": "23/2"}]
-_SIGMA_APPROX_SAMPLES = [{"k": "3", "beta": "1/1000", "epsilon": "1/100"},
-                         {"k": "8", "beta": "1/5000", "epsilon": "1/300"}]
-
-
-def _sigma_implementation(half, stiffness, form):
-    def call(p):
-        eps = p["epsilon"] if "epsilon" in p else _eps(p["c"])
-        return sed.growth_rate(p["k"], p["beta"], eps, half=half, stiffness=stiffness, form=form)
-    return call
-
-
-@formula("4.64", "growth rate sigma(k), trailing half, B = 1 (full)",
-         printed=lambda: (c - sp.log(4 * (sp.pi * k) ** 2 * sp.exp(2 * sp.EulerGamma - 3)))
-         * (-sp.pi**2 * k**2 - beta * (4 * sp.pi * k) ** 4)
-         + 4 * sp.pi * sp.I * k * (c - sp.log(4 * sp.pi**2 * k**2 * sp.exp(2 * sp.EulerGamma - 1))),
-         samples=_SIGMA_SAMPLES,
-         implementation=_sigma_implementation("trailing", "constant", "full"))
-def growth_rate_trailing_constant():
-    r"""(4.62) on one mode with (4.58)-(4.59) [thesis eq. 4.63-4.64, first line]."""
-    return _growth_rate("trailing", "constant")[0]
-
-
-@formula("4.64", "growth rate sigma(k), trailing half, B = 1 (approximate)",
-         printed=lambda: -sp.log(1 / (epsilon**2 * k**2))
-         * (sp.pi**2 * k**2 + beta * (4 * sp.pi * k) ** 4 - 4 * sp.pi * sp.I * k),
-         samples=_SIGMA_APPROX_SAMPLES,
-         implementation=_sigma_implementation("trailing", "constant", "approximate"))
-def growth_rate_trailing_constant_approximate():
-    r"""The first line of (4.64) with its O(1) log constants dropped [thesis eq. 4.64]."""
-    return _approximate("trailing", "constant")
-
-
-@formula("4.64", "wave speed on the trailing half, B = 1 (text after 4.65)",
-         printed=lambda: sp.log(1 / (epsilon**2 * k**2)))
-def wave_speed():
-    r"""Phase speed toward :math:`s = 0` (against gravity) of :math:`e^{\sigma t + 4\pi iks}`:
-    :math:`\operatorname{Im}\sigma/(4\pi k)`, approximate (4.64) [thesis text after 4.65]."""
-    return sp.simplify(sp.im(growth_rate_trailing_constant_approximate()) / (4 * sp.pi * k))
-
-
-_NOTE_465 = ("the wave term +16 pi i k beta in the tension bracket should be "
-             "+4i(4 pi k)^3 beta: it carries the exponent slip of (4.60)")
-
-
-@formula("4.65", "growth rate sigma(k), trailing half, B = r^4 (full)",
-         printed=lambda: (c - sp.log(4 * sp.pi**2 * k**2 * sp.exp(2 * sp.EulerGamma - 3)))
-         * (-sp.pi**2 * k**2 - 8 * (4 * sp.pi * k) ** 4 / 15 * beta + 16 * sp.pi * sp.I * k * beta)
-         + 4 * sp.pi * sp.I * k * (c - sp.log(4 * sp.pi**2 * k**2 * sp.exp(2 * sp.EulerGamma - 1))),
-         samples=_SIGMA_SAMPLES,
-         implementation=_sigma_implementation("trailing", "uniform-material", "full"),
-         simplify=False,  # an erratum: simplify cannot succeed
-         note=_NOTE_465)
-def growth_rate_trailing_uniform_material():
-    r"""(4.62) on one mode with (4.58) and the derived diagonal of (4.60)
-    [thesis eq. 4.63, 4.65, first line]."""
-    return _growth_rate("trailing", "uniform-material")[0]
-
-
-@formula("4.65", "growth rate sigma(k), trailing half, B = r^4 (approximate)",
-         printed=lambda: -sp.log(1 / (epsilon**2 * k**2))
-         * (sp.pi**2 * k**2 + sp.Rational(8, 15) * beta * (4 * sp.pi * k) ** 4
-            - 4 * sp.pi * sp.I * k * (1 + 4 * beta)),
-         samples=_SIGMA_APPROX_SAMPLES,
-         implementation=_sigma_implementation("trailing", "uniform-material", "approximate"),
-         simplify=False,  # an erratum: simplify cannot succeed
-         note="wave term 4 pi i k (1 + 4 beta) should be 4 pi i k (1 + 4 beta (4 pi k)^2): "
-              "the exponent slip of (4.60)")
-def growth_rate_trailing_uniform_material_approximate():
-    r"""The first line of (4.65), corrected, with its O(1) log constants dropped
-    [thesis eq. 4.65, second line]."""
-    return _approximate("trailing", "uniform-material")
-
-
-@formula("4.66", "growth rate sigma(k), leading half, B = 1 (approximate)",
-         printed=lambda: sp.log(1 / (epsilon**2 * k**2))
-         * (sp.pi**2 * k**2 - beta * (4 * sp.pi * k) ** 4 + 4 * sp.pi * sp.I * k),
-         samples=_SIGMA_APPROX_SAMPLES,
-         implementation=_sigma_implementation("leading", "constant", "approximate"))
-def growth_rate_leading_constant():
-    r"""(4.62) on the leading half :math:`(1/2, 1)` (couplings over that half, symbol D.10)
-    [thesis eq. 4.66]."""
-    return _approximate("leading", "constant")
-
-
-@formula("4.67", "growth rate sigma(k), leading half, B = r^4 (approximate)",
-         printed=lambda: sp.log(1 / (epsilon**2 * k**2))
-         * (sp.pi**2 * k**2 - sp.Rational(8, 15) * beta * (4 * sp.pi * k) ** 4
-            + 4 * sp.pi * sp.I * k * (1 - 4 * beta)),
-         samples=_SIGMA_APPROX_SAMPLES,
-         implementation=_sigma_implementation("leading", "uniform-material", "approximate"),
-         simplify=False,  # an erratum: simplify cannot succeed
-         note="wave term 4 pi i k (1 - 4 beta) should be 4 pi i k (1 - 4 beta (4 pi k)^2): "
-              "the exponent slip of (4.60), on the leading half")
-def growth_rate_leading_uniform_material():
-    r"""(4.62) on the leading half with :math:`B = r^4` [thesis eq. 4.67]."""
-    return _approximate("leading", "uniform-material")
-
-
-def _leading_bracket():
-    r""":math:`\operatorname{Re}\sigma / \ln(1/(\epsilon^2k^2))` of (4.67) (derived), the
-    bracket whose sign decides stability while the log factor is positive."""
-    L = sp.log(1 / (epsilon**2 * k**2))
-    return sp.simplify(sp.re(growth_rate_leading_uniform_material()) / L)
-
-
-@formula("4.67", "critical wavenumber k* (text after 4.67)",
-         printed=lambda: sp.sqrt(15) / (16 * sp.pi * sp.sqrt(8 * beta)),
-         samples=[{"beta": "1/1000"}, {"beta": "1/50000"}],
-         implementation=lambda p: sed.critical_wavenumber(p["beta"], "uniform-material"))
-def critical_wavenumber():
-    r"""Positive root of the bracket of (4.67): :math:`\operatorname{Re}\sigma(k^*) = 0`
-    [thesis text after eq. 4.67]."""
-    roots = sp.solve(_leading_bracket(), k)
-    (root,) = [r for r in roots if r.is_positive]
-    return root
-
-
-@formula("4.67", "most unstable wavenumber k_m (text after 4.67)",
-         printed=lambda: sp.sqrt(15 / beta) / (64 * sp.pi),
-         samples=[{"beta": "1/1000"}, {"beta": "1/50000"}],
-         implementation=lambda p: sed.most_unstable_wavenumber(p["beta"], "uniform-material"))
-def most_unstable_wavenumber():
-    r"""Maximum of the bracket of (4.67) over :math:`k > 0` (the log's k-dependence
-    neglected, as in the thesis) [thesis text after eq. 4.67]."""
-    roots = sp.solve(sp.diff(_leading_bracket(), k), k)
-    (root,) = [r for r in roots if r.is_positive]
-    if sp.diff(_leading_bracket(), k, 2).subs(k, root).is_negative is not True:
-        raise ArithmeticError("k_m is not a maximum")
-    return root
-
-
-@formula("4.67", "critical beta* for k* = 1/2 (text after 4.67)",
-         printed=lambda: sp.Rational(15, 8) / (8 * sp.pi) ** 2, samples=[{}],
-         implementation=lambda p: sed.critical_beta("uniform-material"))
-def critical_beta():
-    r""":math:`k^*(\beta^*) = 1/2`: one buckling wavelength [thesis text after eq. 4.67]."""
-    (root,) = sp.solve(critical_wavenumber() - HALF, beta)
-    return root
-
-
-@formula("4.67", "critical beta*, decimal", printed=lambda: "0.0030", samples=[{}],
-         implementation=lambda p: sed.critical_beta("uniform-material"))
-def critical_beta_decimal():
-    r""":math:`\beta^* \approx 0.0030` [thesis text after eq. 4.67 and section 4.5]."""
-    return critical_beta()

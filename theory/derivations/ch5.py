@@ -1,10 +1,12 @@
-r"""Symbolic derivations of chapter 5 (sedimenting suspensions of weakly flexible fibers) and
-appendix F (the divergence theorem on the sphere of orientations).
+r"""Symbolic derivations of chapter 5, sections 5.1-5.3.3 (sedimenting suspensions of weakly
+flexible fibers: base state and dispersion relation) and appendix F (the divergence theorem
+on the sphere of orientations).
 
 Each function starts from what the thesis states as the starting point and derives the
 printed closed form with sympy; :mod:`theory.derivations.registry` compares it with the
 formula as printed and with its implementation in :mod:`theory.suspension` /
-:mod:`theory.sphere`.
+:mod:`theory.sphere`. The orientation-space calculus and the exact averages here are shared
+with :mod:`theory.derivations.ch5_direct_effects` (sections 5.3.4-5.3.5).
 
 Derived here (thesis equation numbers)
     - text of 5.1: the maximum deflection 0.004 L at beta = 1 (from 4.27 with B = r^4);
@@ -19,11 +21,7 @@ Derived here (thesis equation numbers)
     - appendix F: (F.2), (F.3), (F.4) and the theorem (5.39) on generic polynomial fields;
     - general base state: the long-wave expansion (5.40), sigma(eta) (5.41), J1, J2 in
       closed form and their limits (5.42-5.43), grad Psi0 and F (5.44), the marginal
-      wavenumber (5.45-5.46);
-    - direct effects: the three long-wave integrals (5.56, 5.58, 5.62), omega_1 (5.65),
-      sigma_m to O(1/Pe) and O(1/beta) (5.66-5.67) and their limits;
-    - aligned base state with flexibility: the delta identities (5.68-5.69), F (5.70),
-      the reduced equation (5.72), the exact dispersion relations (5.73-5.75).
+      wavenumber (5.45-5.46).
 
 Method
     Orientation-space calculus is done in spherical coordinates with the operator (5.9)
@@ -47,9 +45,7 @@ Errata found (the implementations in :mod:`theory.suspension` follow the derivat
     - (5.40): the bracket :math:`1 - (\boldsymbol p\cdot\hat{\boldsymbol z})^2` must be
       :math:`1 - 2(\boldsymbol p\cdot\hat{\boldsymbol z})^2`;
     - (5.43): the closed form of :math:`J_2` ends with :math:`/128\eta^4`, not
-      :math:`/128\eta^2`;
-    - (5.56) and hence (5.65): the O(k^2) coefficient is :math:`\tfrac92J_2`, not
-      :math:`\tfrac38J_2`.
+      :math:`/128\eta^2`.
 """
 
 from __future__ import annotations
@@ -62,8 +58,18 @@ import sympy as sp
 
 from theory import sedimentation, sphere
 from theory import suspension as susp
+from theory import suspension_averages as averages
+from theory import suspension_dispersion as dispersion
 
 from .registry import formula
+
+__all__ = ["ORIENTATION_INTEGRANDS", "F_over_Psi0", "F_printed_526", "azimuthal_mean",
+           "base_state_average", "by_parts", "closed_form", "delta_theta", "div_p",
+           "eta_average", "gaussian_moment", "grad_p", "growing_root", "horizontal_wave",
+           "integrate_theta_delta", "k_m_of", "kernel_series", "large_eta_limit",
+           "long_wave_coefficients_of", "long_wave_growth_terms", "long_wave_relation_derived",
+           "material", "moment_ratio", "oblique_wave", "omega_m_of", "on_sphere_zero",
+           "printed_function", "reduce_delta", "reduce_trig", "sphere_integral", "truncate"]
 
 # ----------------------------------------------------------------------------------------
 # symbols (shared by the derived and the printed forms: the registry matches by name)
@@ -106,13 +112,13 @@ def div_p(w):
     return (theta_hat.dot(w.diff(theta)) + phi_hat.dot(w.diff(phi)) / sp.sin(theta))
 
 
-def _horizontal_wave():
+def horizontal_wave():
     """p.k for the horizontal wave k = k x_hat used from (5.25) on."""
     return k * p_vec.dot(x_hat)
 
 
 # Distributions concentrated at theta = pi/2: sum of h_n(theta, phi) DiracDelta^(n).
-def _delta(n=0):
+def delta_theta(n=0):
     return sp.DiracDelta(theta - HALF_PI, n) if n else sp.DiracDelta(theta - HALF_PI)
 
 
@@ -122,14 +128,14 @@ def reduce_delta(expr, orders=3):
     rule of (5.68)-(5.69), :math:`h\delta^{(n)} = \sum_j (-1)^j\binom nj
     h^{(j)}(\pi/2)\,\delta^{(n-j)}` (pair both sides with a test function)."""
     expr = sp.expand(expr)
-    parts = sp.collect(expr, [_delta(n) for n in range(orders)], evaluate=False)
+    parts = sp.collect(expr, [delta_theta(n) for n in range(orders)], evaluate=False)
     coefficients = [sp.Integer(0)] * orders
     for n in range(orders):
-        h = parts.get(_delta(n), 0)
+        h = parts.get(delta_theta(n), 0)
         for j in range(n + 1):
             coefficients[n - j] += ((-1) ** j * sp.binomial(n, j)
                                     * sp.diff(h, theta, j).subs(theta, HALF_PI))
-    left = expr - sum(parts.get(_delta(n), 0) * _delta(n) for n in range(orders))
+    left = expr - sum(parts.get(delta_theta(n), 0) * delta_theta(n) for n in range(orders))
     if sp.expand(left) != 0:
         raise ValueError(f"not a distribution at theta = pi/2 of order < {orders}: {left}")
     return tuple(reduce_trig(c) for c in coefficients)
@@ -324,11 +330,11 @@ OMEGA_SAMPLES = [{"eta": "7/10", "k": "1/3", "omega0": sp.I * sp.Rational(5, 4),
                   "lambda1": "11", "lambda2": "7", "lambda3": "96"}]
 
 
-def _omega_m(p):
+def omega_m_of(p):
     return susp.isotropic_scales(p["epsilon"], p["N"])[0]
 
 
-def _k_m(p):
+def k_m_of(p):
     return susp.isotropic_scales(p["epsilon"], p["N"])[1]
 
 
@@ -517,15 +523,15 @@ def disturbance_rotation():
     return _jeffery_rotation(sp.Matrix(sp.symbols("p1:4")), k_vec, disturbance_velocity())
 
 
-def _oblique_wave():
+def oblique_wave():
     """k = k (sin alpha, 0, cos alpha) and F_G = -F_G z_hat."""
     return k * sp.Matrix([sp.sin(alpha), 0, sp.cos(alpha)]), -F_G * z_hat
 
 
 @formula("5.23", "orientational divergence of the rotation rate",
-         printed=lambda: (-3 * sp.I * n_density / (mu * k**2) * p_vec.dot(_oblique_wave()[0])
-                          * p_vec.dot((I3 - _oblique_wave()[0] * _oblique_wave()[0].T / k**2)
-                                      * _oblique_wave()[1]) * c_tilde),
+         printed=lambda: (-3 * sp.I * n_density / (mu * k**2) * p_vec.dot(oblique_wave()[0])
+                          * p_vec.dot((I3 - oblique_wave()[0] * oblique_wave()[0].T / k**2)
+                                      * oblique_wave()[1]) * c_tilde),
          samples=[{**a, "alpha": al, "k": "3/2", "n": "2", "mu": "1/3", "F_G": "5/4",
                    "c_tilde": "7/5"} for a, al in zip(ANGLE_SAMPLES, ["1/3", "5/2"],
                                                       strict=True)],
@@ -534,7 +540,7 @@ def rotation_divergence():
     r""":math:`\nabla_p\cdot\tilde{\dot{\boldsymbol p}}` of (5.22) for a wave
     :math:`\boldsymbol k = k(\sin\alpha, 0, \cos\alpha)` and :math:`\boldsymbol F_G =
     -F_G\hat{\boldsymbol z}`, with the operator (5.9) [thesis eq. 5.23]."""
-    k_vec, force = _oblique_wave()
+    k_vec, force = oblique_wave()
     rate = sp.I * n_density / (mu * k**2) * p_vec.dot(k_vec) * projector * (
         I3 - k_vec * k_vec.T / k**2) * force * c_tilde
     return div_p(rate)
@@ -543,7 +549,7 @@ def rotation_divergence():
 Psi0_fn = sp.Function("Psi0")
 
 
-def _F_printed_526(Psi, k_vec=None, b=None):
+def F_printed_526(Psi, k_vec=None, b=None):
     r"""The bracket of (5.26) (or, with ``b`` = (I - kk).z, of 5.24) times N / k^2."""
     k_vec = k * x_hat if k_vec is None else k_vec
     b = z_hat if b is None else b
@@ -552,13 +558,13 @@ def _F_printed_526(Psi, k_vec=None, b=None):
 
 
 @formula("5.27", "F as an orientational divergence (equal to 5.26)",
-         printed=lambda: _F_printed_526(Psi0_fn(theta)))
+         printed=lambda: F_printed_526(Psi0_fn(theta)))
 def F_divergence_form():
     r""":math:`-\frac{\mathcal N}{k^2}\nabla_p\cdot[\Psi_0(\boldsymbol p\cdot\boldsymbol k)
     (\boldsymbol I - \boldsymbol{pp})\cdot\hat{\boldsymbol z}]` for an arbitrary
     axisymmetric :math:`\Psi_0(\theta)` and a horizontal wave [thesis eq. 5.27]; printed:
     the form (5.26)."""
-    W = Psi0_fn(theta) * _horizontal_wave() * projector * z_hat
+    W = Psi0_fn(theta) * horizontal_wave() * projector * z_hat
     return -N / k**2 * div_p(W)
 
 
@@ -584,13 +590,13 @@ def flexible_drift_flux():
 @formula("5.30", "zero-growth-rate wavenumber k_m (isotropic)",
          printed=lambda: sp.sqrt(3 * N / lambda2),
          samples=[material(), material("1/30", 3)],
-         implementation=lambda p: _k_m(p))
+         implementation=lambda p: k_m_of(p))
 def isotropic_marginal_wavenumber():
     r"""Set :math:`\omega_0 = 0` in (5.30), :math:`\frac{3\mathcal N}{4\pi k^2}\int_\Omega
     \frac{(\boldsymbol p\cdot\boldsymbol k)(\boldsymbol p\cdot\hat z)}{\omega_0 + \lambda_2
     (\boldsymbol p\cdot\boldsymbol k)(\boldsymbol p\cdot\hat z)}d\boldsymbol p = 1`, and
     solve for k [thesis eq. 5.30]."""
-    X = _horizontal_wave() * sp.cos(theta)
+    X = horizontal_wave() * sp.cos(theta)
     integrand = (X / (omega0 + lambda2 * X)).subs(omega0, 0)
     lhs = 3 * N / (4 * sp.pi * k**2) * sphere_integral(integrand)
     return sp.solve(sp.Eq(lhs, 1), k)[0]
@@ -636,7 +642,7 @@ def azimuthal_integral_odd():
 def _isotropic_long_wave_relation():
     r""":math:`\omega_0^2\times` the left side of (5.30) with the kernel (5.31)."""
     series, X = kernel_series(3)
-    X_value = _horizontal_wave() * sp.cos(theta)
+    X_value = horizontal_wave() * sp.cos(theta)
     integrand = X_value * series.subs(X, X_value)
     lhs = 3 * N / (4 * sp.pi * k**2) * sphere_integral(integrand)
     return sp.expand(omega0**2 * truncate(lhs, k, 2))
@@ -677,7 +683,7 @@ def isotropic_omega0_squared():
 @formula("5.34", "zero-wavenumber growth rate omega_m (isotropic)",
          printed=lambda: sp.sqrt(N * lambda2 / 5),
          samples=[material(), material("1/30", 3)],
-         implementation=lambda p: _omega_m(p))
+         implementation=lambda p: omega_m_of(p))
 def isotropic_omega_m():
     r""":math:`\omega_0 = \pm i\omega_m` at k = 0 of (5.34): :math:`\omega_m =
     \sqrt{-\omega_0^2(0)}` [thesis eq. 5.34]."""
@@ -695,7 +701,7 @@ def _sigma_series(omega0_squared):
 @formula("5.35", "isotropic long-wave growth rate",
          printed=lambda: 1 - sp.Rational(15, 14) * k_star**2,
          samples=[{"k_star": "1/5"}, {"k_star": "7/10"}],
-         implementation=lambda p: susp.long_wave_expansion(p["k_star"], 0.0))
+         implementation=lambda p: dispersion.long_wave_expansion(p["k_star"], 0.0))
 def isotropic_growth_rate():
     r""":math:`\sigma = \sqrt{-\omega_0^2}/\omega_m` from (5.33) solved to O(k^2), in
     :math:`k^* = k/k_m` [thesis eq. 5.35]."""
@@ -714,22 +720,22 @@ def delta_gradient_projection():
 
 
 def _D_horizontal():
-    return omega0 + lambda2 * _horizontal_wave() * sp.cos(theta)
+    return omega0 + lambda2 * horizontal_wave() * sp.cos(theta)
 
 
 @formula("5.37", "aligned dispersion relation, integrated over theta",
-         printed=lambda: sp.integrate(k * sp.sin(theta) ** 3 * sp.cos(phi) * _delta(1)
+         printed=lambda: sp.integrate(k * sp.sin(theta) ** 3 * sp.cos(phi) * delta_theta(1)
                                       / _D_horizontal(), (theta, 0, sp.pi)))
 def aligned_dispersion_theta():
     r"""(5.29) with :math:`\Psi_0 = \delta(\theta - \pi/2)/2\pi` in (5.26), multiplied by
     :math:`2\pi k^2/\mathcal N`; both sides integrated over theta (sympy's delta
     calculus), leaving the phi integrand [thesis eq. 5.37]."""
-    F = _F_printed_526(_delta(0) / (2 * sp.pi))
+    F = F_printed_526(delta_theta(0) / (2 * sp.pi))
     integrand = 2 * sp.pi * k**2 / N * F * sp.sin(theta) / _D_horizontal()
     return sp.simplify(sp.integrate(sp.expand(integrand), (theta, 0, sp.pi)))
 
 
-def _growing(roots, subs):
+def growing_root(roots, subs):
     """The root with the largest imaginary part at a generic parameter point ``subs``."""
     return max(roots, key=lambda x: complex(x.subs(subs)).imag)
 
@@ -741,12 +747,12 @@ def aligned_frequency():
     the growing :math:`\omega_0` [thesis eq. 5.38]."""
     lhs = sp.integrate(aligned_dispersion_theta(), (phi, 0, 2 * sp.pi))
     roots = sp.solve(sp.Eq(lhs, 2 * sp.pi * k**2 / N), omega0)
-    return _growing(roots, {N: 1, lambda2: 1, k: 1})
+    return growing_root(roots, {N: 1, lambda2: 1, k: 1})
 
 
 @formula("5.38", "aligned growth rate over omega_m",
          printed=lambda: sp.sqrt(sp.Rational(5, 2)), samples=[{}],
-         implementation=lambda p: susp.ALIGNED_GROWTH_RATE)
+         implementation=lambda p: dispersion.ALIGNED_GROWTH_RATE)
 def aligned_growth_ratio():
     r""":math:`\mathrm{Im}\,\omega_0/\omega_m` with (5.38) and (5.34) [thesis eq. 5.38]."""
     return sp.simplify(sp.im(aligned_frequency()) / isotropic_omega_m())
@@ -859,7 +865,7 @@ def divergence_theorem_on_fields():
 # ========================================================================================
 # 5.3.3  the general anisotropic base state
 # ========================================================================================
-def _by_parts(V, g):
+def by_parts(V, g):
     r""":math:`\int_\Omega g\,\nabla_p\cdot(\Psi_0\boldsymbol V)\,d\boldsymbol p` for the base
     state by (5.39): :math:`\nabla_p\cdot(g\Psi_0\boldsymbol V) = g\nabla_p\cdot(\Psi_0
     \boldsymbol V) + \Psi_0\boldsymbol V\cdot\nabla_pg` integrates to
@@ -872,16 +878,16 @@ def _by_parts(V, g):
 
 
 @cache
-def _long_wave_relation():
+def long_wave_relation_derived():
     r""":math:`\omega_0^2/\mathcal N\lambda_2` = its product with the left side of (5.29),
     F from (5.27), the base state (5.19), the kernel series to O(k^4), by parts (5.39).
     (The integrand is (p.k) (I - pp).z . grad_p(kernel) / k^2: the kernel to X^3 gives
     it to O(k^2).)"""
     series, X = kernel_series(3)
-    X_value = _horizontal_wave() * sp.cos(theta)
+    X_value = horizontal_wave() * sp.cos(theta)
     g = series.subs(X, X_value)
-    V = _horizontal_wave() * projector * z_hat       # F = -(N/k^2) div_p(Psi0 V)
-    lhs = -N / k**2 * _by_parts(V, g)
+    V = horizontal_wave() * projector * z_hat       # F = -(N/k^2) div_p(Psi0 V)
+    lhs = -N / k**2 * by_parts(V, g)
     return sp.expand(omega0**2 / (N * lambda2) * truncate(lhs, k, 2))
 
 
@@ -899,10 +905,10 @@ def _printed_540():
 def long_wave_relation():
     r"""(5.29) with F from (5.27) for the base state (5.19), integrated by parts with the
     divergence theorem (5.39), the kernel expanded for :math:`k\to0` [thesis eq. 5.40]."""
-    return closed_form(_long_wave_relation())
+    return closed_form(long_wave_relation_derived())
 
 
-def _long_wave_coefficients(relation):
+def long_wave_coefficients_of(relation):
     """(r0, r2) of relation = r0 + r2 lambda2^2 k^2 / omega0^2."""
     r0 = relation.coeff(k, 0)
     r2 = sp.expand(relation.coeff(k, 2) * omega0**2 / lambda2**2)
@@ -922,8 +928,8 @@ def _long_wave_sigma(r0, r2):
 
 
 @cache
-def _long_wave_growth():
-    return _long_wave_sigma(*_long_wave_coefficients(_long_wave_relation()))
+def long_wave_growth_terms():
+    return _long_wave_sigma(*long_wave_coefficients_of(long_wave_relation_derived()))
 
 
 @formula("5.41", "long-wave growth rate: sigma_m(eta) and its O(k*^2) coefficient",
@@ -932,12 +938,12 @@ def _long_wave_growth():
              -27 * sp.sqrt(10) / 8 * printed_function("J2")
              / printed_function("J1") ** sp.Rational(3, 2))),
          samples=ETA_SAMPLES, simplify=False,
-         implementation=lambda p: (susp.long_wave_growth_rate(p["eta"]),
-                                   susp.long_wave_coefficient(p["eta"])))
+         implementation=lambda p: (dispersion.long_wave_growth_rate(p["eta"]),
+                                   dispersion.long_wave_coefficient(p["eta"])))
 def long_wave_growth():
     r"""(5.40) (corrected) solved for :math:`\omega_0 = i\omega_I` to O(k^2), with
     :math:`\sigma = \omega_I/\omega_m` and :math:`k^* = k/k_m` [thesis eq. 5.41]."""
-    return closed_form(_long_wave_growth())
+    return closed_form(long_wave_growth_terms())
 
 
 def _isotropic_averages():
@@ -965,7 +971,7 @@ def _J_closed(ratio):
          printed=lambda: (_J_closed((2 * eta - 3) / (2 * sp.sqrt(2 * sp.pi * eta**3)))
                           + (8 * eta**2 - 6 * eta + 3) / (8 * eta**2)),
          samples=ETA_SAMPLES, simplify=False,
-         implementation=lambda p: susp.J1_closed_form(p["eta"]))
+         implementation=lambda p: averages.J1_closed_form(p["eta"]))
 def J1_closed_form():
     r"""The defining ratio (5.42), :math:`\langle(1-u^2)(1-2u^2)\rangle_\eta`, integrated
     exactly [thesis eq. 5.42]."""
@@ -977,7 +983,7 @@ def J1_closed_form():
                                     / (32 * sp.sqrt(2 * sp.pi * eta**7)))
                           + (32 * eta**3 - 96 * eta**2 + 150 * eta - 105) / (128 * eta**2)),
          samples=ETA_SAMPLES, simplify=False,
-         implementation=lambda p: susp.J2_closed_form(p["eta"]),
+         implementation=lambda p: averages.J2_closed_form(p["eta"]),
          note="exponent: the last denominator is 128 eta^4, not 128 eta^2 (as printed J2 "
               "grows like eta/4 instead of vanishing as eta -> infinity)")
 def J2_closed_form():
@@ -1012,24 +1018,24 @@ def base_state_gradient():
 
 
 @formula("5.44", "F for the base state",
-         printed=lambda: (N / k**2 * _base_state_psi() * _horizontal_wave() * sp.cos(theta)
+         printed=lambda: (N / k**2 * _base_state_psi() * horizontal_wave() * sp.cos(theta)
                           * (3 + 4 * eta * (1 - sp.cos(theta) ** 2))))
 def base_state_F():
     r""":math:`\mathcal F` of (5.27) for the base state (5.19), a horizontal wave
     [thesis eq. 5.44]."""
-    return sp.simplify(-N / k**2 * div_p(_base_state_psi() * _horizontal_wave()
+    return sp.simplify(-N / k**2 * div_p(_base_state_psi() * horizontal_wave()
                                          * projector * z_hat))
 
 
 @cache
-def _F_over_Psi0():
+def F_over_Psi0():
     """F / Psi0 from the derived (5.44)."""
     return sp.simplify(base_state_F() / _base_state_psi())
 
 
 @cache
 def _marginal_condition():
-    kernel = sp.cancel(_F_over_Psi0() / (lambda2 * _horizontal_wave() * sp.cos(theta)))
+    kernel = sp.cancel(F_over_Psi0() / (lambda2 * horizontal_wave() * sp.cos(theta)))
     k2 = sp.Symbol("k2", positive=True)
     lhs = base_state_average(kernel).subs(k, sp.sqrt(k2))
     return sp.expand(sp.solve(sp.Eq(lhs, 1), k2)[0] * lambda2 / N)
@@ -1050,331 +1056,9 @@ def marginal_condition():
                                  * sp.exp(-2 * eta) / sp.erf(sp.sqrt(2 * eta))
                                  + (4 * eta - 1) / 3),
          samples=ETA_SAMPLES, simplify=False,
-         implementation=lambda p: susp.marginal_wavenumber(p["eta"]))
+         implementation=lambda p: dispersion.marginal_wavenumber(p["eta"]))
 def marginal_wavenumber():
     r""":math:`k/k_m` from (5.45) and :math:`k_m^2 = 3\mathcal N/\lambda_2` (5.30)
     [thesis eq. 5.46]."""
     ratio = _marginal_condition() * N / lambda2 / isotropic_marginal_wavenumber() ** 2
     return closed_form(sp.sqrt(sp.expand(ratio)))
-
-
-# ========================================================================================
-# 5.3.4  the direct effects of flexibility and Brownian motion
-# ========================================================================================
-def _kernel(order):
-    """1/D truncated (the kernel series with X = (p.k)(p.z)). The integrands below are
-    (N/k) x (a polynomial in k from the kernel) x (one more kernel or its gradient, O(k)
-    for the gradient): the kernel to X^3 gives them to O(k^2)."""
-    series, X = kernel_series(order)
-    return series.subs(X, _horizontal_wave() * sp.cos(theta))
-
-
-@cache
-def _denominator():
-    r""":math:`\int\tilde\psi_0^2/\mathcal F = \int\mathcal F/D^2` (5.55), to O(k^2)."""
-    inverse_D2 = sp.expand(_kernel(3) ** 2)
-    return truncate(base_state_average(truncate(_F_over_Psi0() * inverse_D2, k, 3)), k, 2)
-
-
-@cache
-def _G_part():
-    r""":math:`\int\mathcal G\tilde\psi_0/\mathcal F` (5.57), to O(k^2)."""
-    inverse_D2 = sp.expand(_kernel(2) ** 2)
-    G = (lambda1 * k**2 + lambda2 * _horizontal_wave() ** 2) * _F_over_Psi0() * inverse_D2
-    return truncate(base_state_average(truncate(G, k, 3)), k, 2)
-
-
-@cache
-def _H_part():
-    r""":math:`\int\mathcal H\tilde\psi_0/\mathcal F = \int\mathcal H/D` (5.52 with
-    :math:`\tilde\psi_0 = \mathcal F/D`), by parts with (5.39), to O(k^2)."""
-    g = _kernel(3)
-    Psi = sp.exp(-2 * eta * sp.cos(theta) ** 2)       # the normalization cancels
-    psi0 = Psi * _F_over_Psi0() * g
-    flux = lambda3 * (grad_p(psi0) - 2 * eta * psi0 * 2 * sp.sin(theta) * sp.cos(theta)
-                      * theta_hat)
-    V = (flux / Psi).applyfunc(lambda e: truncate(sp.expand(e), k, 3))
-    return truncate(_by_parts(V, g), k, 2)
-
-
-def _J(name):
-    return printed_function(name)
-
-
-@formula("5.56", "denominator of omega_1 to O(k^2)",
-         printed=lambda: closed_form(-N * lambda2 / omega0**3 * (
-             _J("J1") + sp.Rational(3, 8) * (lambda2 / omega0) ** 2 * _J("J2") * k**2)),
-         samples=OMEGA_SAMPLES, simplify=False,
-         note="O(k^2) coefficient is 9/2 J2, not 3/8 J2: -4y^3 of (1+y)^-2 with <cos^4 phi> "
-              "= 3/8 gives (3/2)<u^4 (1-u^2)^2 (3 + 4 eta (1-u^2))> = (9/2) J2 by parts")
-def omega1_denominator():
-    r"""(5.55) :math:`\int_\Omega\mathcal F/[\omega_0 + \lambda_2(\boldsymbol p\cdot
-    \boldsymbol k)(\boldsymbol p\cdot\hat z)]^2d\boldsymbol p` with F of (5.44), expanded
-    to O(k^2) [thesis eq. 5.56]."""
-    return closed_form(_denominator())
-
-
-@formula("5.58", "G part of the numerator of omega_1 to O(k^2)",
-         printed=lambda: closed_form(-N * lambda2 / omega0**3 * (
-             lambda1 * _J("K1") + 3 * lambda2 / 4 * _J("K2")) * k**2),
-         samples=OMEGA_SAMPLES, simplify=False)
-def omega1_G_part():
-    r"""(5.57) :math:`\int_\Omega[\lambda_1k^2 + \lambda_2(\boldsymbol p\cdot\boldsymbol k)^2]
-    \mathcal F/D^2d\boldsymbol p`, expanded to O(k^2) [thesis eq. 5.58]."""
-    return closed_form(_G_part())
-
-
-@formula("5.62", "H part of the numerator of omega_1 to O(k^2)",
-         printed=lambda: closed_form(N * lambda2 * lambda3 / (2 * omega0**3) * (
-             _J("L1") + (lambda2 / omega0) ** 2 * _J("L2") * k**2)),
-         samples=OMEGA_SAMPLES, simplify=False)
-def omega1_H_part():
-    r"""(5.61): :math:`\int\mathcal H\tilde\psi_0/\mathcal F` with (5.52), by parts,
-    :math:`\tilde\psi_0 = \mathcal F/D`, expanded to O(k^2) [thesis eq. 5.62]."""
-    return closed_form(_H_part())
-
-
-@cache
-def _omega_1():
-    r""":math:`\omega_1 = -i(\int\mathcal G\ldots - \int\mathcal H\ldots)/\int\tilde\psi_0^2/
-    \mathcal F` (5.54) to O(k^2), with :math:`\omega_0^2 = \mathcal N\lambda_2r_0` (5.40)."""
-    n0, n2, d0, d2 = sp.symbols("n0 n2 d0 d2")
-    ratio = sp.expand(sp.series((n0 + n2 * k**2) / (d0 + d2 * k**2), k, 0, 3).removeO())
-    numerator = sp.expand(_G_part() - _H_part())
-    denominator = sp.expand(_denominator())
-    values = {n0: numerator.coeff(k, 0), n2: numerator.coeff(k, 2),
-              d0: denominator.coeff(k, 0), d2: denominator.coeff(k, 2)}
-    r0, _ = _long_wave_coefficients(_long_wave_relation())
-    omega0_value = sp.I * sp.sqrt(-N * lambda2 * r0)           # leading order of (5.41)
-    c0, c2 = (sp.cancel(sp.cancel(ratio.coeff(k, j).subs(values)).subs(omega0, omega0_value))
-              for j in (0, 2))
-    return -sp.I * (c0 + c2 * k**2)
-
-
-def _printed_565():
-    J1, J2, K1, K2, L1, L2 = (_J(n) for n in ("J1", "J2", "K1", "K2", "L1", "L2"))
-    return closed_form(-sp.I * lambda3 / 2 * L1 / J1 - sp.I * k**2 * (
-        -lambda2 * lambda3 / N * L2 / J1**2 + lambda1 * K1 / J1 + 3 * lambda2 / 4 * K2 / J1
-        + 3 * lambda2 * lambda3 / (8 * N) * L1 * J2 / J1**3))
-
-
-@formula("5.65", "first-order correction omega_1 to O(k^2)",
-         printed=_printed_565,
-         samples=[material(k="1/10", eta="7/10"), material("1/30", 2, k="1/4",
-                                                           eta="5/2")],
-         simplify=False,
-         implementation=lambda p: susp.omega_1(p["k"] / _k_m(p), p["eta"], p["epsilon"],
-                                               p["N"]),
-         note="last coefficient 3/8 must be 9/2, carried from the O(k^2) term of 5.56")
-def omega_1():
-    r""":math:`\omega_1` from (5.54) with (5.56), (5.58), (5.62) as derived and
-    :math:`\omega_0^2 = -\mathcal N\lambda_2J_1/2` [thesis eq. 5.65]."""
-    return closed_form(_omega_1())
-
-
-@cache
-def _brownian_max_growth_rate():
-    sigma_m = _long_wave_growth()[0]
-    return sigma_m + sp.im(_omega_1().subs(k, 0)) / (omega_m * Pe)
-
-
-def _printed_566(correction):
-    return closed_form(sp.sqrt(sp.Rational(5, 2) * _J("J1")) - correction * _J("L1") / _J("J1"))
-
-
-@formula("5.66", "maximum growth rate to O(1/Pe)",
-         printed=lambda: _printed_566(lambda3 / (2 * omega_m) / Pe),
-         samples=[material(Pe=10**5, eta="7/10"), material("1/30", 2, Pe=3000,
-                                                           eta="5/2")],
-         simplify=False,
-         implementation=lambda p: susp.brownian_max_growth_rate(p["Pe"], p["eta"],
-                                                                p["epsilon"], p["N"]))
-def brownian_max_growth_rate():
-    r""":math:`\mathrm{Im}(\omega_0 + Pe^{-1}\omega_1)/\omega_m` at k = 0 (5.49) with
-    (5.41) and (5.65) [thesis eq. 5.66]."""
-    return closed_form(_brownian_max_growth_rate())
-
-
-def _flexible_max_growth_rate():
-    return _brownian_max_growth_rate().subs(Pe, 4 * lambda3 * eta * beta / A)
-
-
-@formula("5.67", "maximum growth rate to O(1/beta)",
-         printed=lambda: _printed_566(A / (8 * omega_m * eta) / beta),
-         samples=[material(beta=100, eta="7/10"), material("1/30", 2, beta=7,
-                                                           eta="5/2")],
-         simplify=False,
-         implementation=lambda p: susp.flexible_max_growth_rate(p["beta"], p["eta"],
-                                                                p["epsilon"], p["N"]))
-def flexible_max_growth_rate():
-    r"""(5.66) with :math:`Pe^{-1} = A\beta^{-1}/4\lambda_3\eta` (5.19) [thesis eq. 5.67]."""
-    return closed_form(_flexible_max_growth_rate())
-
-
-@formula("5.67 (text)", "L1/J1 asymptotes to 4 eta", printed=lambda: 4)
-def L1_over_J1_limit():
-    r""":math:`\lim_{\eta\to\infty}L_1/(J_1\eta)` of the defining ratios (5.63), (5.42)
-    [thesis text after eq. 5.67]."""
-    return large_eta_limit(_J("L1") / _J("J1"), power=1)
-
-
-# ========================================================================================
-# 5.3.5  flexibility in the perfectly aligned state
-# ========================================================================================
-def _delta_identity_coefficients(order):
-    """Coefficients of h delta^(order) from pairing with (theta - pi/2)^m / m!."""
-    h = sp.Function("h")
-    out = []
-    for m in range(order + 1):
-        test = (theta - HALF_PI) ** m / sp.factorial(m)
-        pairing = sp.integrate(h(theta) * test * _delta(order), (theta, 0, sp.pi)).doit()
-        out.append(sp.simplify((-1) ** m * pairing))
-    return tuple(out)
-
-
-def _h_at(n):
-    h = sp.Function("h")
-    return sp.diff(h(theta), theta, n).subs(theta, HALF_PI) if n else h(HALF_PI)
-
-
-@formula("5.68", "h(theta) delta' = -h'(pi/2) delta + h(pi/2) delta'",
-         printed=lambda: (-_h_at(1), _h_at(0)))
-def delta_prime_identity():
-    r"""Coefficients of :math:`\delta, \delta'` in :math:`h\delta'(\theta - \pi/2)`: pair
-    with :math:`(\theta-\pi/2)^m/m!`, whose pairing with :math:`\delta^{(n)}` is
-    :math:`(-1)^n\delta_{mn}` [thesis eq. 5.68]."""
-    return _delta_identity_coefficients(1)
-
-
-@formula("5.69", "h(theta) delta'' in canonical form",
-         printed=lambda: (_h_at(2), -2 * _h_at(1), _h_at(0)))
-def delta_second_identity():
-    r"""As (5.68) for :math:`h\delta''` [thesis eq. 5.69]."""
-    return _delta_identity_coefficients(2)
-
-
-def _aligned_F(k_vec=None):
-    """Canonical delta coefficients of F (5.24 bracket, 5.26 for a horizontal wave)."""
-    Psi = _delta(0) / (2 * sp.pi)
-    if k_vec is None:
-        return reduce_delta(-N / k**2 * div_p(Psi * _horizontal_wave() * projector * z_hat))
-    b = (I3 - k_vec * k_vec.T / k**2) * z_hat
-    return reduce_delta(_F_printed_526(Psi, k_vec, b))
-
-
-@formula("5.70", "F for the aligned base state (coefficients of delta, delta')",
-         printed=lambda: (0, N / (2 * sp.pi * k) * sp.cos(phi), 0))
-def aligned_F():
-    r"""(5.27) with :math:`\Psi_0 = \delta(\theta - \pi/2)/2\pi`, reduced with (5.68)-(5.69)
-    [thesis eq. 5.70]."""
-    return _aligned_F()
-
-
-f1, f2 = sp.symbols("f1 f2")
-
-
-def _aligned_operator(k_vec=None):
-    r"""Canonical delta coefficients of the left side of (5.71) for the ansatz
-    :math:`\tilde\psi = f_1\delta + f_2\delta'` (Pe -> infinity in 5.25)."""
-    if k_vec is None:
-        k_vec = k * x_hat
-        F = _aligned_F()
-    else:
-        F = _aligned_F(k_vec)
-    psi = f1 * _delta(0) + f2 * _delta(1)
-    advection = k_vec.dot((lambda1 * I3 + lambda2 * p_vec * p_vec.T) * z_hat)
-    lhs = ((-sp.I * omega - sp.I * advection + A / beta * (3 * sp.cos(theta) ** 2 - 1)) * psi
-           + A / (2 * beta) * sp.sin(2 * theta) * psi.diff(theta))
-    return tuple(sp.expand(c + sp.I * Fc * c_tilde)
-                 for c, Fc in zip(reduce_delta(lhs), F, strict=True))
-
-
-@formula("5.72", "reduced equation (coefficients of delta, delta', delta'')",
-         printed=lambda: (
-             -(sp.I * omega + A / beta) * f1 - sp.I * lambda2 * k * sp.cos(phi) * f2
-             + A / (2 * beta) * 2 * f1,
-             -(sp.I * omega + A / beta) * f2 + A / (2 * beta) * 4 * f2
-             + sp.I * N / (2 * sp.pi * k) * sp.cos(phi) * c_tilde,
-             0))
-def aligned_reduced_equation():
-    r"""(5.71) with :math:`\tilde\psi = f_1(\varphi)\delta + f_2(\varphi)\delta'` and F of
-    (5.70), reduced with (5.68)-(5.69) [thesis eq. 5.72]."""
-    return _aligned_operator()
-
-
-def _aligned_dispersion(k_vec=None):
-    r"""Solve the delta and delta' equations for :math:`f_1, f_2` (proportional to
-    :math:`\tilde c`), impose :math:`\int_\Omega\tilde\psi\,d\boldsymbol p = \tilde c`, and
-    return the growing root for omega."""
-    delta0, delta1, delta2 = _aligned_operator(k_vec)
-    assert delta2 == 0
-    solution = sp.solve([delta0, delta1], [f1, f2], dict=True)[0]
-    # int_Omega psi dp = int dphi int (f1 delta + f2 delta') sin(theta) dtheta
-    c_of_psi = 2 * sp.pi * azimuthal_mean(
-        integrate_theta_delta(sp.sin(theta), (solution[f1], solution[f2])))
-    # the numerator of c[psi]/c_tilde - 1 = 0 is a quadratic in omega
-    dispersion = sp.Poly(sp.numer(sp.together(c_of_psi / c_tilde - 1)), omega)
-    a2, a1, a0 = (reduce_trig(c) for c in dispersion.all_coeffs())
-    assert dispersion.degree() == 2
-    # expanded, the discriminant is real (the imaginary parts cancel exactly), so the
-    # principal square root is the same branch at every parameter point
-    discriminant = reduce_trig(a1**2 - 4 * a2 * a0)
-    roots = [(-a1 + sign * sp.sqrt(discriminant)) / (2 * a2) for sign in (1, -1)]
-    generic = {A: 1, beta: 1, N: 1, lambda1: 1, lambda2: 1, k: 1, alpha: sp.Rational(1, 3)}
-    return _growing(roots, generic)
-
-
-@formula("5.73", "exact aligned dispersion relation (horizontal wave)",
-         printed=lambda: -sp.I * A / (2 * beta) + sp.I * sp.sqrt(A**2 / (4 * beta**2)
-                                                                + lambda2 * N / 2),
-         samples=[material(beta=10), material("1/30", 3, beta="1/4")],
-         implementation=lambda p: (susp.aligned_frequency(0.0, p["beta"], p["epsilon"], p["N"])
-                                   * _omega_m(p)))
-def aligned_exact_frequency():
-    r"""(5.72) solved exactly with the normalization :math:`\int\tilde\psi = \tilde c`
-    [thesis eq. 5.73]."""
-    return _aligned_dispersion()
-
-
-@formula("5.74", "exact aligned growth rate",
-         printed=lambda: -A / (2 * omega_m * beta) + sp.sqrt(A**2 / (4 * omega_m**2 * beta**2)
-                                                             + sp.Rational(5, 2)),
-         samples=[material(beta=10), material("1/30", 3, beta="1/4")],
-         implementation=lambda p: susp.aligned_growth_rate(p["beta"], p["epsilon"], p["N"]))
-def aligned_exact_growth_rate():
-    r""":math:`\sigma = \mathrm{Im}\,\omega/\omega_m` of (5.73) with :math:`\omega_m^2 =
-    \mathcal N\lambda_2/5` (5.34) [thesis eq. 5.74]."""
-    sigma = sp.im(aligned_exact_frequency()) / omega_m
-    return sp.simplify(sigma.subs(N, 5 * omega_m**2 / lambda2))
-
-
-@formula("5.74 (text)", "O(1/beta) correction, from 5.74 and from 5.67 as eta -> infinity",
-         printed=lambda: (-A / (2 * omega_m * beta), -A / (2 * omega_m * beta)))
-def aligned_first_order_correction():
-    r"""The :math:`\beta^{-1}` term of (5.74) expanded for large beta, and the limit
-    :math:`\eta\to\infty` of the correction in (5.67) [thesis text after eq. 5.74]."""
-    x = sp.Symbol("x", positive=True)              # x = 1/beta
-    sigma = aligned_exact_growth_rate().subs(beta, 1 / x)
-    from_574 = sp.series(sigma, x, 0, 2).removeO().coeff(x, 1) / beta
-    correction = _flexible_max_growth_rate() - _long_wave_growth()[0]
-    from_567 = large_eta_limit(correction)
-    return (from_574, from_567)
-
-
-@formula("5.75", "exact aligned dispersion relation (oblique wave)",
-         printed=lambda: (-lambda1 * k * sp.cos(alpha) - sp.I * A / (2 * beta)
-                          + sp.I * sp.sqrt(A**2 / (4 * beta**2)
-                                           + lambda2 * N * sp.sin(alpha) ** 4 / 2)),
-         samples=[material(beta=10, k="2/5", alpha="1/3"),
-                  material("1/30", 3, beta="1/4", k="3", alpha="2")],
-         simplify=False,
-         implementation=lambda p: (susp.aligned_frequency(p["k"] / _k_m(p), p["beta"],
-                                                          p["epsilon"], p["N"], p["alpha"])
-                                   * _omega_m(p)))
-def aligned_oblique_frequency():
-    r"""The same ansatz for :math:`\hat{\boldsymbol k} = (\sin\alpha, 0, \cos\alpha)`, with F
-    from the bracket of (5.24) (:math:`\hat z \to (\boldsymbol I - \hat k\hat k)\cdot\hat z`)
-    and the advection :math:`\boldsymbol k\cdot(\lambda_1\boldsymbol I + \lambda_2
-    \boldsymbol{pp})\cdot\hat z` [thesis eq. 5.75]."""
-    return _aligned_dispersion(_oblique_wave()[0])
-

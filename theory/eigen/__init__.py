@@ -19,7 +19,7 @@ from theory.eigen.buckling import (
     compression_growth_problem,
     threshold_growth_coefficient,
 )
-from theory.eigen.free_beam import free_beam_wavenumbers
+from theory.eigen.free_beam import free_beam_wavenumber, free_beam_wavenumbers
 from theory.eigen.problem import EigenProblem, Operator
 from theory.eigen.result import EigenResult
 from theory.eigen.sedimentation import (
@@ -27,7 +27,14 @@ from theory.eigen.sedimentation import (
     sedimentation_modes,
     sedimentation_problem,
 )
-from theory.eigen.solve import exact_rigid_modes, raw_spectrum, solve
+from theory.eigen.solve import (
+    RawSpectrum,
+    RigidEigenvalue,
+    exact_rigid_modes,
+    raw_spectrum,
+    rigid_mask,
+    solve,
+)
 from theory.eigen.stretching import stretched_modes, stretching_problem
 
 __all__ = [
@@ -35,16 +42,20 @@ __all__ = [
     "EigenProblem",
     "EigenResult",
     "Operator",
+    "RawSpectrum",
+    "RigidEigenvalue",
     "buckling_modes",
     "buckling_problem",
     "buckling_thresholds",
     "compression_growth_problem",
     "threshold_growth_coefficient",
     "exact_rigid_modes",
+    "free_beam_wavenumber",
     "free_beam_wavenumbers",
     "get_discretization",
     "raw_spectrum",
     "register",
+    "rigid_mask",
     "sedimentation_merging_beta",
     "sedimentation_modes",
     "sedimentation_problem",

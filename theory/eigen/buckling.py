@@ -25,30 +25,53 @@ or :math:`\phi'(0) > 0` (odd modes).
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from theory.eigen.problem import EigenProblem, Operator
 from theory.eigen.result import EigenResult
 from theory.eigen.solve import solve
-from theory.parameters import Slenderness
+from theory.parameters import Slenderness, require_in_range
 
 __all__ = ["buckling_problem", "buckling_thresholds", "buckling_modes",
-           "compression_growth_problem", "threshold_growth_coefficient"]
+           "compression_growth_problem", "threshold_growth_coefficient",
+           "RELATIVE_STEP_RANGE", "MU_BAR_MAX"]
+
+#: Valid relative steps of :func:`threshold_growth_coefficient`: below 1e-8 the rounding
+#: of the growth rates (about 1e-12 of the bending scale) over the step exceeds 1e-4
+#: relative; above 0.5 the lower flow strength approaches 0.
+RELATIVE_STEP_RANGE = (1e-8, 0.5)
+#: Largest flow strength of :func:`compression_growth_problem` (the growth rates scale
+#: like mu_bar; beyond it the eigenproblem's entries approach the float range).
+MU_BAR_MAX = 1e150
 
 
 def buckling_problem(epsilon: float = 0.01) -> EigenProblem:
-    """The :class:`EigenProblem` of eq. (2.46) at aspect ratio ``epsilon``."""
+    """The :class:`EigenProblem` of eq. (2.46) at aspect ratio ``epsilon``.
+
+    Parameters
+    ----------
+    epsilon : float
+        Aspect ratio, in (0, 0.5).
+
+    Returns
+    -------
+    EigenProblem
+        Weak form of :math:`\\bar\\mu_{cr}\\mathcal L[\\phi] = \\lambda_1\\phi_{ssss}` on
+        :math:`[-1/2, 1/2]`, accepting positive real eigenvalues.
+    """
     sl = Slenderness(epsilon)
     lam1, lam2 = sl.lambda1, sl.lambda2
     r = lam1 / (lam1 + lam2)
 
-    def tension(s):
+    def tension(s: np.ndarray) -> np.ndarray:
         return 0.5 * r * (0.5 - s) * (0.5 + s)
 
-    def advection(s):
+    def advection(s: np.ndarray) -> np.ndarray:
         return (1.0 - r) * s
 
-    def accept(mu):
+    def accept(mu: np.ndarray) -> np.ndarray:
         # The thresholds are real; QZ leaves imaginary parts at the discretization's
         # rounding floor (condition ~ h^-4: ~1e-7 relative for FEM at 250 elements), so
         # "real" means |Im| below 1e-5 |mu|, far under any genuine complex pair.
@@ -61,35 +84,78 @@ def buckling_problem(epsilon: float = 0.01) -> EigenProblem:
 
 
 def buckling_modes(epsilon: float = 0.01, n_modes: int = 3, method: str = "galerkin",
-                   rtol: float = 1e-10, **options) -> EigenResult:
-    r"""Thresholds :math:`\bar\mu_{cr}^{(n)}` and modes :math:`\phi^{(n)}` of eq. (2.46) as an
-    :class:`~theory.eigen.result.EigenResult` [thesis eq. 2.46]."""
+                   rtol: float = 1e-10, **options: Any) -> EigenResult:
+    r"""Thresholds :math:`\bar\mu_{cr}^{(n)}` and modes :math:`\phi^{(n)}` of eq. (2.46)
+    [thesis eq. 2.46].
+
+    Parameters
+    ----------
+    epsilon : float
+        Aspect ratio, in (0, 0.5).
+    n_modes : int
+        Number of thresholds, in [1, 500].
+    method : str
+        ``"galerkin"``, ``"fem"`` or ``"fd"``.
+    rtol : float
+        Target relative drift, in [1e-16, 1).
+    **options
+        Passed to :func:`theory.eigen.solve.solve`.
+
+    Returns
+    -------
+    EigenResult
+        Thresholds (ascending), modes normalized to :math:`\int\phi^2 ds = 1`, errors.
+    """
     return solve(buckling_problem(epsilon), n_modes, method, rtol=rtol, **options)
 
 
 def buckling_thresholds(epsilon: float = 0.01, n_modes: int = 3, method: str = "galerkin",
-                        rtol: float = 1e-10, **options) -> np.ndarray:
+                        rtol: float = 1e-10, **options: Any) -> np.ndarray:
     r"""The ``n_modes`` lowest critical flow strengths :math:`\bar\mu_{cr}^{(n)}`, ascending
-    [thesis eq. 2.46]; see :func:`buckling_modes` for the modes and error indicators."""
+    [thesis eq. 2.46]; see :func:`buckling_modes` for the modes and error indicators.
+
+    Parameters
+    ----------
+    epsilon, n_modes, method, rtol, **options
+        As in :func:`buckling_modes`.
+
+    Returns
+    -------
+    ndarray
+        The thresholds, shape ``(n_modes,)`` (fewer if not converged).
+    """
     return buckling_modes(epsilon, n_modes, method, rtol, **options).eigenvalues
 
 
 def compression_growth_problem(mu_bar: float, epsilon: float = 0.01) -> EigenProblem:
-    r"""The linear growth-rate problem of eq. (2.45) without noise and nonlinearity,
-    :math:`\varsigma\phi = \bar\mu\mathcal L[\phi] - \lambda_1\phi_{ssss}`, free ends,
-    ranked by decreasing real part [thesis sect. 2.6.2]. Its marginal curve
-    :math:`\varsigma = 0` is eq. (2.46). The rigid modes (translation
-    :math:`\varsigma = \bar\mu`, rotation :math:`2\bar\mu`) are reported separately."""
-    from theory.parameters import require_positive
+    r"""The linear growth-rate problem of eq. (2.45) without noise and nonlinearity
+    [thesis sect. 2.6.2].
 
-    mu = float(require_positive("mu_bar", mu_bar))
+    :math:`\varsigma\phi = \bar\mu\mathcal L[\phi] - \lambda_1\phi_{ssss}`, free ends,
+    ranked by decreasing real part. Its marginal curve :math:`\varsigma = 0` is
+    eq. (2.46). The rigid modes (translation :math:`\varsigma = \bar\mu`, rotation
+    :math:`2\bar\mu`) are reported separately.
+
+    Parameters
+    ----------
+    mu_bar : float
+        Flow strength, in :math:`(0, 10^{150}]`.
+    epsilon : float
+        Aspect ratio, in (0, 0.5).
+
+    Returns
+    -------
+    EigenProblem
+        The problem (``descending-real`` order).
+    """
+    mu = float(require_in_range("mu_bar", mu_bar, 0.0, MU_BAR_MAX, high_open=False))
     sl = Slenderness(epsilon)
     r = sl.lambda1 / (sl.lambda1 + sl.lambda2)
 
-    def tension(s):
+    def tension(s: np.ndarray) -> np.ndarray:
         return mu * 0.5 * r * (0.5 - s) * (0.5 + s)
 
-    def advection(s):
+    def advection(s: np.ndarray) -> np.ndarray:
         return mu * (1.0 - r) * s
 
     return EigenProblem(Operator(bending=-sl.lambda1, tension=tension, advection=advection,
@@ -98,18 +164,35 @@ def compression_growth_problem(mu_bar: float, epsilon: float = 0.01) -> EigenPro
                         phase_at=0.0, name=f"compression-growth(mu_bar={mu:g})")
 
 
-def threshold_growth_coefficient(epsilon: float = 0.01, relative_step: float = 1e-4) -> float:
+def threshold_growth_coefficient(epsilon: float = 0.01,
+                                 relative_step: float = 1e-4) -> float:
     r"""Exact slope :math:`d\varsigma_1/d\bar\mu` of the first mode's growth rate at
-    :math:`\bar\mu_{cr}` (central difference of the eigenvalue of
-    :func:`compression_growth_problem`; error :math:`O(\text{step}^2)`, below 1e-9).
+    :math:`\bar\mu_{cr}` [thesis sect. 2.6.2].
 
+    Central difference of the eigenvalue of :func:`compression_growth_problem` at
+    :math:`\bar\mu_{cr}(1 \pm h)`; error :math:`O(h^2)`, below 1e-9 at the default step.
     Because :math:`\mathcal L` is not self-adjoint (its advection term), this is
     :math:`\langle\psi, \mathcal L\phi\rangle / \langle\psi, \phi\rangle` with the adjoint
     mode :math:`\psi`, not the thesis's projection :math:`\gamma = \lambda_1 A_1/\bar\mu_{cr}
     = \langle\phi, \mathcal L\phi\rangle` of eq. 2.48 (which assumes orthogonal modes).
+
+    Parameters
+    ----------
+    epsilon : float
+        Aspect ratio, in (0, 0.5).
+    relative_step : float
+        :math:`h`, in :data:`RELATIVE_STEP_RANGE` = [1e-8, 0.5).
+
+    Returns
+    -------
+    float
+        :math:`d\varsigma_1/d\bar\mu` at the first threshold.
     """
+    step = float(require_in_range("relative_step", relative_step, *RELATIVE_STEP_RANGE,
+                                  low_open=False,
+                                  why="central-difference step relative to mu_cr"))
     mu_cr = float(buckling_thresholds(epsilon, 1)[0])
-    h = relative_step * mu_cr
+    h = step * mu_cr
     rates = [solve(compression_growth_problem(mu, epsilon), 1, rtol=1e-12, warn=False)
              .eigenvalues[0].real for mu in (mu_cr - h, mu_cr + h)]
     return float((rates[1] - rates[0]) / (2.0 * h))

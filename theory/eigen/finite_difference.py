@@ -26,17 +26,32 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.interpolate import CubicSpline
 
-from theory.eigen.base import Discrete, register
-from theory.eigen.problem import EigenProblem, Operator, evaluate_coefficient
+from theory.eigen.base import Discrete, register, require_resolution
+from theory.eigen.problem import EigenProblem, Operator, evaluate_coefficient, require_problem
+from theory.parameters import require_integer
 
 __all__ = ["assemble_finite_difference", "ghost_extension"]
 
 
 def ghost_extension(n: int) -> sp.csr_matrix:
-    """Matrix ``E`` mapping nodal values ``u_0..u_n`` to ``u_{-2}..u_{n+2}`` (free ends)."""
-    rows, cols, vals = [], [], []
+    """Matrix ``E`` mapping nodal values ``u_0..u_n`` to ``u_{-2}..u_{n+2}`` (free ends).
 
-    def put(r, c, v):
+    Parameters
+    ----------
+    n : int
+        Number of intervals, in [2, 10^7].
+
+    Returns
+    -------
+    scipy.sparse.csr_matrix
+        Shape ``(n + 5, n + 1)``: the ghost values from the free-end stencils.
+    """
+    n = require_integer("n", n, 2, 10**7)
+    rows: list[int] = []
+    cols: list[int] = []
+    vals: list[float] = []
+
+    def put(r: int, c: int, v: float) -> None:
         rows.append(r)
         cols.append(c)
         vals.append(v)
@@ -51,7 +66,8 @@ def ghost_extension(n: int) -> sp.csr_matrix:
     return sp.csr_matrix((vals, (rows, cols)), shape=(n + 5, n + 1))
 
 
-def _stencil(rows: int, cols: int, offsets, weights) -> sp.csr_matrix:
+def _stencil(rows: int, cols: int, offsets: tuple[int, ...],
+             weights: tuple[float, ...]) -> sp.csr_matrix:
     """``rows x cols`` matrix with constant ``weights`` on the diagonals ``offsets``."""
     return sp.diags([np.full(rows, w) for w in weights], offsets, shape=(rows, cols),
                     format="csr")
@@ -84,7 +100,23 @@ def _operator(op: Operator, a: float, h: float, n: int, E: sp.csr_matrix) -> sp.
 @register("fd", n_start=64, n_max=4096, grow=1.5, order=2.0,
           description="second-order finite differences with ghost points, sparse")
 def assemble_finite_difference(problem: EigenProblem, n: int) -> Discrete:
-    """Sparse FD matrices of ``problem`` on ``n`` uniform intervals (``n + 1`` nodes)."""
+    """Sparse FD matrices of ``problem`` on ``n`` uniform intervals (``n + 1`` nodes).
+
+    Parameters
+    ----------
+    problem : EigenProblem
+        The problem.
+    n : int
+        Number of intervals, in [2, 16384].
+
+    Returns
+    -------
+    Discrete
+        Sparse ``A``, ``B`` (non-symmetric boundary rows) and the trapezoidal Gram matrix,
+        with a natural-spline evaluator.
+    """
+    problem = require_problem(problem)
+    n = require_resolution("fd", n)
     a, b = problem.interval
     h = (b - a) / n
     E = ghost_extension(n)

@@ -15,24 +15,27 @@ shift-invert. Discrete functions are evaluated exactly as cubic Hermite splines.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
+import scipy.sparse as sp
 from scipy.interpolate import CubicHermiteSpline
 from skfem import Basis, BilinearForm, ElementLineHermite, MeshLine, asm
 from skfem.helpers import dd, grad
 
-from theory.eigen.base import Discrete, register
-from theory.eigen.problem import EigenProblem, Operator, evaluate_coefficient
+from theory.eigen.base import Discrete, register, require_resolution
+from theory.eigen.problem import EigenProblem, Operator, evaluate_coefficient, require_problem
 
 __all__ = ["assemble_hermite"]
 
 
-def _assemble(op: Operator, basis: Basis):
+def _assemble(op: Operator, basis: Basis) -> sp.csc_matrix:
     terms = op.terms()
 
-    def coef(name, w):
+    def coef(name: str, w: Any) -> np.ndarray | None:
         return evaluate_coefficient(terms[name], w.x[0])
 
-    def form(u, v, w):
+    def form(u: Any, v: Any, w: Any) -> Any:
         out = 0.0
         if "bending" in terms:
             out = out + coef("bending", w) * dd(u)[0, 0] * dd(v)[0, 0]
@@ -51,7 +54,22 @@ def _assemble(op: Operator, basis: Basis):
 @register("fem", n_start=32, n_max=2048, grow=1.5, order=4.0,
           description="Hermite cubic finite elements (scikit-fem), sparse")
 def assemble_hermite(problem: EigenProblem, n: int) -> Discrete:
-    """Sparse FEM matrices of ``problem`` on ``n`` uniform elements."""
+    """Sparse FEM matrices of ``problem`` on ``n`` uniform elements.
+
+    Parameters
+    ----------
+    problem : EigenProblem
+        The problem.
+    n : int
+        Number of elements, in [2, 8192].
+
+    Returns
+    -------
+    Discrete
+        Sparse ``A``, ``B``, ``G`` (2 n + 2 unknowns) with a Hermite-spline evaluator.
+    """
+    problem = require_problem(problem)
+    n = require_resolution("fem", n)
     a, b = problem.interval
     nodes = np.linspace(a, b, n + 1)
     basis = Basis(MeshLine(nodes), ElementLineHermite(), intorder=max(6, problem.degree + 6))

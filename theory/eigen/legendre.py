@@ -25,19 +25,45 @@ integrated by Gauss–Legendre quadrature, exact for polynomial coefficients of 
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 from scipy.special import roots_legendre
 
-from theory.eigen.base import Discrete, register
-from theory.eigen.problem import EigenProblem, Operator, evaluate_coefficient
+from theory.eigen.base import Discrete, register, require_resolution
+from theory.eigen.problem import EigenProblem, Operator, evaluate_coefficient, require_problem
+from theory.parameters import require_in_range, require_integer
 
-__all__ = ["legendre_derivatives", "basis_coefficients", "basis_values", "assemble_galerkin"]
+__all__ = ["legendre_derivatives", "basis_coefficients", "basis_values", "assemble_galerkin",
+           "MAX_DEGREE"]
+
+#: Largest Legendre degree of :func:`legendre_derivatives` and basis size of
+#: :func:`basis_coefficients` (memory of the value tables).
+MAX_DEGREE = 100_000
 
 
-def legendre_derivatives(x: np.ndarray, jmax: int, dmax: int) -> np.ndarray:
-    """``V[d, j, i] = P_j^{(d)}(x_i)`` for ``d <= dmax``, ``j <= jmax`` (recurrences)."""
-    x = np.asarray(x, dtype=float)
+def legendre_derivatives(x: Any, jmax: int, dmax: int) -> np.ndarray:
+    """Values and derivatives of the Legendre polynomials by their recurrences.
+
+    Parameters
+    ----------
+    x : array_like
+        Points of the reference interval [-1, 1] (outside it the values grow like
+        :math:`|x|^j` and overflow).
+    jmax : int
+        Largest degree, in [0, :data:`MAX_DEGREE`].
+    dmax : int
+        Largest derivative order, in [0, 8].
+
+    Returns
+    -------
+    ndarray
+        ``V[d, j, i] = P_j^{(d)}(x_i)`` for ``d <= dmax``, ``j <= jmax``.
+    """
+    x = np.ravel(require_in_range("x", x, -1.0, 1.0, low_open=False, high_open=False,
+                                  why="the reference interval"))
+    jmax = require_integer("jmax", jmax, 0, MAX_DEGREE)
+    dmax = require_integer("dmax", dmax, 0, 8)
     V = np.zeros((dmax + 1, jmax + 1, x.size))
     V[0, 0] = 1.0
     if jmax >= 1:
@@ -52,10 +78,24 @@ def legendre_derivatives(x: np.ndarray, jmax: int, dmax: int) -> np.ndarray:
 
 
 def basis_coefficients(N: int) -> np.ndarray:
-    """Legendre coefficients ``C[k, j]`` of :math:`\\phi_k = \\sum_j C_{kj} P_j`, ``k < N``."""
+    """Legendre coefficients of the Galerkin basis (module docstring).
+
+    Parameters
+    ----------
+    N : int
+        Number of basis functions, in [1, :data:`MAX_DEGREE`].
+
+    Returns
+    -------
+    ndarray
+        ``C[k, j]`` with :math:`\\phi_k = \\sum_j C_{kj} P_j`, ``k < N``; shape
+        ``(N, max(N, 2))``.
+    """
+    N = require_integer("N", N, 1, MAX_DEGREE)
     C = np.zeros((N, max(N, 2)))
     C[0, 0] = 1.0
-    C[1, 1] = 1.0
+    if N > 1:
+        C[1, 1] = 1.0
     for k in range(2, N):
         n = k - 2
         cn = math.sqrt((2 * n + 1) / 2.0)
@@ -72,9 +112,25 @@ def basis_coefficients(N: int) -> np.ndarray:
     return C
 
 
-def basis_values(N: int, x: np.ndarray, derivative: int) -> np.ndarray:
-    """``Phi[k, i] = phi_k^{(derivative)}(x_i)`` on the reference interval."""
+def basis_values(N: int, x: Any, derivative: int) -> np.ndarray:
+    """Values of the Galerkin basis functions on the reference interval.
+
+    Parameters
+    ----------
+    N : int
+        Number of basis functions, in [1, :data:`MAX_DEGREE`].
+    x : array_like
+        Finite points of [-1, 1].
+    derivative : int
+        Derivative order, in [0, 8].
+
+    Returns
+    -------
+    ndarray
+        ``Phi[k, i] = phi_k^{(derivative)}(x_i)``.
+    """
     C = basis_coefficients(N)
+    derivative = require_integer("derivative", derivative, 0, 8)
     V = legendre_derivatives(x, C.shape[1] - 1, derivative)
     return C @ V[derivative]
 
@@ -92,10 +148,25 @@ def _form(op: Operator, Phi: list[np.ndarray], s: np.ndarray, wJ: np.ndarray,
     return K
 
 
-@register("galerkin", n_start=24, n_max=400, grow=1.5, order=None,
+@register("galerkin", n_start=24, n_max=400, grow=1.5, order=None, n_limit=4096,
           description="Legendre-Galerkin weak form, dense QZ / eigh")
 def assemble_galerkin(problem: EigenProblem, n: int) -> Discrete:
-    """Dense Galerkin matrices of ``problem`` with ``n`` basis functions."""
+    """Dense Galerkin matrices of ``problem`` with ``n`` basis functions.
+
+    Parameters
+    ----------
+    problem : EigenProblem
+        The problem.
+    n : int
+        Number of basis functions (polynomial degree ``n - 1``), in [2, 4096].
+
+    Returns
+    -------
+    Discrete
+        Dense ``A``, ``B`` and Gram matrix ``G``, with a polynomial evaluator.
+    """
+    problem = require_problem(problem)
+    n = require_resolution("galerkin", n)
     a, b = problem.interval
     J = (b - a) / 2.0
     xq, wq = roots_legendre(n + problem.degree // 2 + 2)

@@ -24,18 +24,47 @@ exact (non-polynomial coefficients are integrated to the quadrature's accuracy).
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
+from theory.parameters import (
+    ParameterTypeError,
+    require_choice,
+    require_finite,
+    require_integer,
+    require_positive,
+)
+
 Coefficient = float | Callable[[np.ndarray], np.ndarray] | None
 
-__all__ = ["Operator", "EigenProblem", "evaluate_coefficient"]
+__all__ = ["Operator", "EigenProblem", "Coefficient", "evaluate_coefficient", "require_problem",
+           "ORDERS"]
+
+#: How eigenvalues can be ranked.
+ORDERS = ("ascending", "descending-real")
 
 
-def evaluate_coefficient(coef: Coefficient, s: np.ndarray) -> np.ndarray | None:
-    """Values of a coefficient at the points ``s`` (``None`` stays ``None``)."""
+def evaluate_coefficient(coef: Coefficient, s: Any) -> np.ndarray | None:
+    """Values of a coefficient at the points ``s``.
+
+    Parameters
+    ----------
+    coef : float, callable or None
+        A constant, a vectorized function of arc length, or ``None`` (absent).
+    s : array_like
+        Finite points.
+
+    Returns
+    -------
+    ndarray or None
+        The values, shape of ``s`` (``None`` stays ``None``).
+    """
+    _check_coefficient("coef", coef)
+    s = require_finite("s", s)
     if coef is None:
         return None
     if callable(coef):
@@ -43,17 +72,43 @@ def evaluate_coefficient(coef: Coefficient, s: np.ndarray) -> np.ndarray | None:
     return np.full(s.shape, float(coef))
 
 
+def _check_coefficient(name: str, coef: Any) -> None:
+    if coef is None or callable(coef):
+        return
+    require_finite(name, coef)
+    if np.ndim(coef) != 0:
+        raise ParameterTypeError(f"{name} = {coef!r} is not a coefficient (valid: a finite "
+                                 "number, a vectorized callable or None)")
+
+
 @dataclass(frozen=True)
 class Operator:
-    r"""The operator :math:`(B u'')'' - (T u')' + p u' + q u` (see the module docstring)."""
+    r"""The operator :math:`(B u'')'' - (T u')' + p u' + q u` (see the module docstring).
+
+    Parameters
+    ----------
+    bending, tension, advection, mass : float, callable or None
+        The coefficients :math:`B, T, p, q`: finite numbers, vectorized callables of arc
+        length, or ``None`` (absent).
+    """
 
     bending: Coefficient = None
     tension: Coefficient = None
     advection: Coefficient = None
     mass: Coefficient = None
 
+    def __post_init__(self) -> None:
+        for name in ("bending", "tension", "advection", "mass"):
+            _check_coefficient(name, getattr(self, name))
+
     def terms(self) -> dict[str, Coefficient]:
-        """The non-empty coefficient groups, by name."""
+        """The non-empty coefficient groups, by name.
+
+        Returns
+        -------
+        dict
+            ``{name: coefficient}`` for the coefficients that are not ``None``.
+        """
         names = ("bending", "tension", "advection", "mass")
         return {n: getattr(self, n) for n in names if getattr(self, n) is not None}
 
@@ -72,7 +127,7 @@ class EigenProblem:
     lhs, rhs : Operator
         :math:`\mathcal A` and :math:`\mathcal B`.
     interval : (a, b)
-        The arc-length interval; the ends are free.
+        The arc-length interval, finite with :math:`a < b`; the ends are free.
     order : {"ascending", "descending-real"}
         How eigenvalues are ranked: ascending real part (stiffness-type problems) or
         decreasing real part (growth rates).
@@ -82,15 +137,20 @@ class EigenProblem:
     hermitian : bool
         Symmetric-definite problem (``rhs`` positive definite): solved with ``eigh``.
     norm_weight : float
-        Eigenfunctions are normalized to ``norm_weight * int |u|^2 ds = 1``.
+        Eigenfunctions are normalized to ``norm_weight * int |u|^2 ds = 1`` (positive).
     degree : int
-        Upper bound on the polynomial degree of the coefficients (quadrature exactness).
+        Upper bound on the polynomial degree of the coefficients (quadrature exactness),
+        an integer in [0, 64].
     scale : float
-        Typical magnitude of the wanted eigenvalues: drift is measured relative to
-        :math:`\max(|\lambda|, \text{scale})`, and it is the shift of the symmetric solver.
+        Typical magnitude of the wanted eigenvalues (positive): drift is measured relative
+        to :math:`\max(|\lambda|, \text{scale})`, and it is the shift of the symmetric
+        solver.
     phase_at : float, optional
-        Fix the sign/phase of eigenfunctions by a real positive value at this point (the
-        slope where the value vanishes, e.g. odd modes); default: by the end values.
+        Fix the sign/phase of eigenfunctions by a real positive value at this point of the
+        interval (the slope where the value vanishes, e.g. odd modes); default: by the end
+        values.
+    name : str
+        A label.
     """
 
     lhs: Operator
@@ -105,12 +165,52 @@ class EigenProblem:
     phase_at: float | None = None
     name: str = field(default="eigenproblem")
 
+    def __post_init__(self) -> None:
+        for side in ("lhs", "rhs"):
+            if not isinstance(getattr(self, side), Operator):
+                raise ParameterTypeError(f"{side} = {getattr(self, side)!r} is not an "
+                                         "Operator")
+        ends = require_finite("interval", self.interval)
+        if ends.shape != (2,) or not ends[0] < ends[1] or not math.isfinite(
+                float(ends[1]) - float(ends[0])):
+            raise ValueError(f"interval = {self.interval!r} is outside the valid range: "
+                             "(a, b) with a < b, finite")
+        object.__setattr__(self, "interval", (float(ends[0]), float(ends[1])))
+        require_choice("order", self.order, ORDERS)
+        if self.accept is not None and not callable(self.accept):
+            raise ParameterTypeError(f"accept = {self.accept!r} is not callable")
+        if not isinstance(self.hermitian, (bool, np.bool_)):
+            raise ParameterTypeError(f"hermitian = {self.hermitian!r} is not a bool")
+        object.__setattr__(self, "norm_weight",
+                           float(require_positive("norm_weight", self.norm_weight)))
+        object.__setattr__(self, "degree", require_integer("degree", self.degree, 0, 64))
+        object.__setattr__(self, "scale", float(require_positive("scale", self.scale)))
+        if self.phase_at is not None:
+            a, b = self.interval
+            at = require_finite("phase_at", self.phase_at)
+            if at.ndim or not a <= float(at) <= b:
+                raise ValueError(f"phase_at = {self.phase_at!r} is outside the valid range "
+                                 f"[{a:g}, {b:g}] (a point of the interval)")
+            object.__setattr__(self, "phase_at", float(at))
+
     @property
     def length(self) -> float:
+        """Length :math:`b - a` of the interval."""
         return float(self.interval[1] - self.interval[0])
 
     def rank(self, lam: np.ndarray) -> np.ndarray:
-        """Indices sorting ``lam`` by the problem's ``order`` (ties broken by imaginary part)."""
+        """Indices sorting ``lam`` by the problem's ``order`` (ties broken by imaginary part).
+
+        Parameters
+        ----------
+        lam : array_like
+            Eigenvalues.
+
+        Returns
+        -------
+        ndarray of int
+            The permutation; a conjugate pair ranks ``+`` before ``-``.
+        """
         lam = np.asarray(lam, dtype=complex)
         if lam.size == 0:
             return np.zeros(0, dtype=int)
@@ -122,3 +222,26 @@ class EigenProblem:
             if x.imag < 0 < y.imag and abs(x - np.conj(y)) <= 1e-8 * max(abs(x), self.scale):
                 idx[i], idx[i + 1] = idx[i + 1], idx[i]
         return idx
+
+
+def require_problem(problem: Any) -> EigenProblem:
+    """Validate that ``problem`` is an :class:`EigenProblem` and return it.
+
+    Parameters
+    ----------
+    problem : object
+        The candidate.
+
+    Returns
+    -------
+    EigenProblem
+        ``problem``.
+
+    Raises
+    ------
+    ParameterTypeError
+        Naming ``problem`` if it is not an :class:`EigenProblem`.
+    """
+    if not isinstance(problem, EigenProblem):
+        raise ParameterTypeError(f"problem = {problem!r} is not an EigenProblem")
+    return problem

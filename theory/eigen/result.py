@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
-from theory.parameters import require_integer
+from theory.eigen.base import Evaluator
+from theory.parameters import require_in_range, require_integer
 
 __all__ = ["EigenResult"]
 
@@ -39,6 +41,10 @@ class EigenResult:
         The discretization, its resolutions :math:`N'` and :math:`N`, whether all reported
         eigenvalues met ``rtol`` with no rejected eigenvalue among them, and the solve time
         in seconds (all resolutions tried).
+    rtol : float
+        The requested relative accuracy.
+    interval : (a, b)
+        The interval of the problem; modes are evaluated on it.
 
     Eigenfunctions are normalized to ``norm_weight * int |u|^2 ds = 1`` with the phase
     fixed by the end value of larger modulus (left end on ties) being real positive;
@@ -56,30 +62,83 @@ class EigenResult:
     converged: bool
     wall_time: float
     rtol: float
+    interval: tuple[float, float]
     _vectors: np.ndarray = field(repr=False)
     _rigid_vectors: np.ndarray = field(repr=False)
-    _evaluate: object = field(repr=False)
+    _evaluate: Evaluator = field(repr=False)
 
     def __len__(self) -> int:
         return len(self.eigenvalues)
 
-    def _eval(self, vectors, n, s, derivative, what):
-        n = require_integer(f"{what} index n", n, -len(vectors.T), len(vectors.T) - 1)
+    def _points(self, s: Any) -> np.ndarray:
+        a, b = self.interval
+        return require_in_range("s", s, a, b, low_open=False, high_open=False,
+                                why="a point of the problem's interval")
+
+    def _eval(self, vectors: np.ndarray, n: Any, s: Any, derivative: Any,
+              what: str) -> np.ndarray:
+        count = vectors.shape[1]
+        if count == 0:
+            raise ValueError(f"{what} index n = {n!r} is outside the valid range: this "
+                             f"result has no {what}s")
+        n = require_integer(f"{what} index n", n, -count, count - 1)
         derivative = require_integer("derivative", derivative, 0, 3)
-        s_arr = np.asarray(s, dtype=float)
+        s_arr = self._points(s)
         values = self._evaluate(vectors[:, [n]], np.ravel(s_arr), derivative)[:, 0]
         return values.reshape(s_arr.shape)[()]
 
-    def mode(self, n: int, s, derivative: int = 0):
-        """The ``derivative``-th arc-length derivative of eigenfunction ``n`` at ``s``."""
+    def mode(self, n: int, s: Any, derivative: int = 0) -> np.ndarray:
+        """The ``derivative``-th arc-length derivative of eigenfunction ``n`` at ``s``.
+
+        Parameters
+        ----------
+        n : int
+            Mode index, ``0 <= n < len(self)`` (negative indices count from the end).
+        s : array_like
+            Points of the interval (finite, inside ``interval``).
+        derivative : int
+            Derivative order, 0 to 3.
+
+        Returns
+        -------
+        ndarray or scalar
+            Values, shape of ``s`` (complex for complex modes).
+        """
         return self._eval(self._vectors, n, s, derivative, "mode")
 
-    def modes(self, s, derivative: int = 0) -> np.ndarray:
-        """All reported eigenfunctions at the points ``s``: shape ``(len(s), n_modes)``."""
-        derivative = require_integer("derivative", derivative, 0, 3)
-        return self._evaluate(self._vectors, np.ravel(np.asarray(s, dtype=float)),
-                              derivative)
+    def modes(self, s: Any, derivative: int = 0) -> np.ndarray:
+        """All reported eigenfunctions at the points ``s``.
 
-    def rigid_mode(self, n: int, s, derivative: int = 0):
-        """Rigid eigenfunction ``n`` (constant or linear), normalized like the modes."""
+        Parameters
+        ----------
+        s : array_like
+            Points of the interval (finite, inside ``interval``).
+        derivative : int
+            Derivative order, 0 to 3.
+
+        Returns
+        -------
+        ndarray
+            Shape ``(len(s), n_modes)`` (``s`` flattened).
+        """
+        derivative = require_integer("derivative", derivative, 0, 3)
+        return self._evaluate(self._vectors, np.ravel(self._points(s)), derivative)
+
+    def rigid_mode(self, n: int, s: Any, derivative: int = 0) -> np.ndarray:
+        """Rigid eigenfunction ``n`` (constant or linear), normalized like the modes.
+
+        Parameters
+        ----------
+        n : int
+            Index among the rigid modes.
+        s : array_like
+            Points of the interval.
+        derivative : int
+            Derivative order, 0 to 3.
+
+        Returns
+        -------
+        ndarray or scalar
+            Values, shape of ``s``.
+        """
         return self._eval(self._rigid_vectors, n, s, derivative, "rigid mode")

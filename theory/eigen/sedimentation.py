@@ -25,6 +25,7 @@ the merging.
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 from scipy.optimize import brentq
@@ -32,34 +33,74 @@ from scipy.optimize import brentq
 from theory.eigen.problem import EigenProblem, Operator
 from theory.eigen.result import EigenResult
 from theory.eigen.solve import solve
-from theory.parameters import Slenderness, require_in_range
+from theory.parameters import Slenderness, require_finite, require_in_range, require_integer
 
-__all__ = ["sedimentation_problem", "sedimentation_modes", "sedimentation_merging_beta"]
+__all__ = ["sedimentation_problem", "sedimentation_modes", "sedimentation_merging_beta",
+           "BETA_RANGE"]
 
+#: Open range of the elasto-gravitation number beta.
 BETA_RANGE = (0.0, 1e8)
 
 
 def sedimentation_problem(beta: float, epsilon: float = 0.01) -> EigenProblem:
-    """The :class:`EigenProblem` of eq. (4.69)-(4.70)."""
+    r"""The :class:`EigenProblem` of eq. (4.69)-(4.70) [thesis eq. 4.69-4.70].
+
+    Parameters
+    ----------
+    beta : float
+        Elasto-gravitation number, in :data:`BETA_RANGE` = (0, 1e8).
+    epsilon : float
+        Aspect ratio, in (0, 0.5).
+
+    Returns
+    -------
+    EigenProblem
+        Non-self-adjoint problem on [0, 1], ranked by decreasing real part.
+    """
     b = float(require_in_range("beta", beta, *BETA_RANGE,
                                why="the elasto-gravitation number is positive"))
-    c = Slenderness(epsilon).c
+    sl = Slenderness(epsilon)
+    c = sl.c
 
-    def tension(s):
+    def tension(s: np.ndarray) -> np.ndarray:
         return -(c + 1.0) * s * (1.0 - s) * (1.0 - 2.0 * s)
 
     return EigenProblem(Operator(bending=-(c + 1.0) * b, tension=tension, advection=c - 3.0),
                         Operator(mass=1.0), (0.0, 1.0), order="descending-real", degree=3,
-                        scale=c + 1.0, name=f"sedimentation(beta={b:g}, epsilon={epsilon:g})")
+                        scale=c + 1.0,
+                        name=f"sedimentation(beta={b:g}, epsilon={sl.epsilon:g})")
 
 
 def sedimentation_modes(beta: float, epsilon: float = 0.01, n_modes: int = 4,
                         method: str = "galerkin", rtol: float = 1e-8,
-                        **options) -> EigenResult:
+                        **options: Any) -> EigenResult:
     r"""The ``n_modes`` eigenpairs :math:`(\sigma_n, \varphi_n)` of eq. (4.69) with the largest
-    real parts (decreasing) [thesis eq. 4.69-4.70], normalized to
-    :math:`\int_0^1 |\varphi|^2 ds = 1`; ``result.condition`` holds the eigenvalue
-    condition numbers (they diverge where :math:`\sigma_1, \sigma_2` merge)."""
+    real parts (decreasing) [thesis eq. 4.69-4.70].
+
+    Modes are normalized to :math:`\int_0^1 |\varphi|^2 ds = 1`; ``result.condition``
+    holds the eigenvalue condition numbers (they diverge where :math:`\sigma_1, \sigma_2`
+    merge).
+
+    Parameters
+    ----------
+    beta : float
+        Elasto-gravitation number, in (0, 1e8).
+    epsilon : float
+        Aspect ratio, in (0, 0.5).
+    n_modes : int
+        Number of eigenpairs, in [1, 500].
+    method : str
+        ``"galerkin"``, ``"fem"`` or ``"fd"``.
+    rtol : float
+        Target relative drift, in [1e-16, 1).
+    **options
+        Passed to :func:`theory.eigen.solve.solve`.
+
+    Returns
+    -------
+    EigenResult
+        Growth rates (complex in general) and modes.
+    """
     return solve(sedimentation_problem(beta, epsilon), n_modes, method, rtol=rtol, **options)
 
 
@@ -74,18 +115,47 @@ def _imag_gap(beta: float, epsilon: float, resolution: int) -> float:
     return float(np.real(s1) - np.real(s2))
 
 
-def sedimentation_merging_beta(epsilon: float = 0.01, bracket=(1e-4, 1e-3), *,
+def sedimentation_merging_beta(epsilon: float = 0.01, bracket: Any = (1e-4, 1e-3), *,
                                resolution: int = 64, xtol: float = 1e-9) -> float:
     r"""The largest :math:`\beta` in ``bracket`` at which :math:`\sigma_1` and :math:`\sigma_2`
     merge into a complex-conjugate pair [thesis sect. 4.4.2: :math:`\beta \approx 2.5\times
-    10^{-4}`], by bisection on :math:`\log\beta` of the real gap / imaginary part.
+    10^{-4}`], by Brent's method on :math:`\log\beta` of the real gap / imaginary part.
 
     At a merging (an exceptional point) :math:`\sigma_1 - \sigma_2 \propto
-    \sqrt{\beta - \beta_*}`, so the root is located to about ``xtol`` relative in
-    :math:`\log\beta` (Brent's method on the square of the gap would be faster but the
-    bisection is robust at a square-root branch point).
+    \sqrt{\beta - \beta_*}`; the gap function changes sign there, and the root is located
+    to ``xtol`` in :math:`\log\beta`.
+
+    Parameters
+    ----------
+    epsilon : float
+        Aspect ratio, in (0, 0.5).
+    bracket : (low, high)
+        Search interval of :math:`\beta`, :math:`0 < low < high < 10^8`.
+    resolution : int
+        Galerkin resolution of each solve, in [16, 400].
+    xtol : float
+        Tolerance in :math:`\log\beta`, in [1e-14, 0.1].
+
+    Returns
+    -------
+    float
+        The merging value :math:`\beta_*`.
+
+    Raises
+    ------
+    ValueError
+        If the bracket does not contain a merging (naming ``bracket``).
     """
-    lo, hi = (float(require_in_range("bracket", v, *BETA_RANGE)) for v in bracket)
+    Slenderness(epsilon)
+    ends = require_finite("bracket", bracket)
+    if ends.shape != (2,):
+        raise ValueError(f"bracket = {bracket!r} is outside the valid range: a pair "
+                         "(low, high) of betas")
+    lo, hi = (float(require_in_range("bracket", v, *BETA_RANGE)) for v in ends)
+    if not lo < hi:
+        raise ValueError(f"bracket = {bracket!r} is outside the valid range: low < high")
+    resolution = require_integer("resolution", resolution, 16, 400)
+    xtol = float(require_in_range("xtol", xtol, 1e-14, 0.1, low_open=False, high_open=False))
     grid = np.geomspace(lo, hi, 7)
     gaps = [_imag_gap(b, epsilon, resolution) for b in grid]
     for i in range(len(grid) - 1, 0, -1):

@@ -20,24 +20,40 @@ boundary layers of width :math:`\sim \tilde\Sigma^{-1/3}`.
 from __future__ import annotations
 
 import math
+from typing import Any
+
+import numpy as np
 
 from theory.eigen.problem import EigenProblem, Operator
 from theory.eigen.result import EigenResult
 from theory.eigen.solve import solve
 from theory.parameters import require_in_range
 
-__all__ = ["stretching_problem", "stretched_modes"]
+__all__ = ["stretching_problem", "stretched_modes", "SIGMA_MAX"]
 
+#: Largest strain rate sigma_tilde accepted (closed range [0, SIGMA_MAX]); the end boundary
+#: layers have width ~ SIGMA_MAX^(-1/3) = 0.01 there.
 SIGMA_MAX = 1e6
 
 
 def stretching_problem(sigma_tilde: float) -> EigenProblem:
-    """The :class:`EigenProblem` of eq. (2.40) at strain rate ``sigma_tilde``."""
+    r"""The :class:`EigenProblem` of eq. (2.40) at strain rate ``sigma_tilde`` [thesis eq. 2.40].
+
+    Parameters
+    ----------
+    sigma_tilde : float
+        :math:`\tilde\Sigma`, in [0, :data:`SIGMA_MAX`].
+
+    Returns
+    -------
+    EigenProblem
+        Symmetric-definite problem on :math:`[-\pi/2, \pi/2]`.
+    """
     sig = float(require_in_range("sigma_tilde", sigma_tilde, 0.0, SIGMA_MAX, low_open=False,
-                                 why="the strain rate is non-negative"))
+                                 high_open=False, why="the strain rate is non-negative"))
     half = math.pi / 2.0
 
-    def tension(xi):
+    def tension(xi: np.ndarray) -> np.ndarray:
         return sig * (half - xi) * (half + xi)
 
     return EigenProblem(Operator(bending=1.0, tension=tension if sig > 0 else None),
@@ -47,13 +63,27 @@ def stretching_problem(sigma_tilde: float) -> EigenProblem:
 
 
 def stretched_modes(sigma_tilde: float, n_modes: int = 4, method: str = "galerkin",
-                    **options) -> EigenResult:
+                    **options: Any) -> EigenResult:
     r"""The ``n_modes`` lowest bending eigenpairs :math:`(\Lambda_n, W^{(n)})` of eq. (2.40)
     [thesis eq. 2.40, A.7, A.16].
 
-    ``method`` is ``"galerkin"``, ``"fem"`` or ``"fd"``; ``options`` go to
-    :func:`theory.eigen.solve.solve` (``rtol``, ``resolution``, ...). The result's
-    ``rigid_eigenvalues`` are :math:`0` and, for :math:`\tilde\Sigma > 0`,
+    The result's ``rigid_eigenvalues`` are :math:`0` and, for :math:`\tilde\Sigma > 0`,
     :math:`2\tilde\Sigma`.
+
+    Parameters
+    ----------
+    sigma_tilde : float
+        :math:`\tilde\Sigma`, in [0, :data:`SIGMA_MAX`].
+    n_modes : int
+        Number of eigenpairs, in [1, 500].
+    method : str
+        ``"galerkin"``, ``"fem"`` or ``"fd"``.
+    **options
+        Passed to :func:`theory.eigen.solve.solve` (``rtol``, ``resolution``, ...).
+
+    Returns
+    -------
+    EigenResult
+        Eigenvalues :math:`\Lambda_n` (ascending) and modes normalized by eq. A.16.
     """
     return solve(stretching_problem(sigma_tilde), n_modes, method, **options)

@@ -1,15 +1,15 @@
-"""Tests for theory.derivations.ch5: the statuses of chapter 5's and appendix F's formulas,
-their implementations, and each erratum against an independently computed number."""
+"""Tests for theory.derivations.ch5: the statuses of the formulas of chapter 5 (sections
+5.1-5.3.3) and appendix F, their implementations, and each erratum against an independently
+computed number."""
 
 import math
 
 import mpmath as mp
-import numpy as np
 import pytest
 import sympy as sp
 
-from theory import sphere
 from theory import suspension as susp
+from theory import suspension_averages as averages
 from theory.derivations import ch5, registry
 
 from .pinned import assert_pinned, assert_registers, formulas_of, result
@@ -53,30 +53,14 @@ CONFIRMED = [
     "5.44: F for the base state",
     "5.45: marginal condition k^2 lambda2 / N",
     "5.46: marginal wavenumber k_m*(eta)",
-    "5.58: G part of the numerator of omega_1 to O(k^2)",
-    "5.62: H part of the numerator of omega_1 to O(k^2)",
-    "5.66: maximum growth rate to O(1/Pe)",
-    "5.67: maximum growth rate to O(1/beta)",
-    "5.67 (text): L1/J1 asymptotes to 4 eta",
-    "5.68: h(theta) delta' = -h'(pi/2) delta + h(pi/2) delta'",
-    "5.69: h(theta) delta'' in canonical form",
-    "5.70: F for the aligned base state (coefficients of delta, delta')",
-    "5.72: reduced equation (coefficients of delta, delta', delta'')",
-    "5.73: exact aligned dispersion relation (horizontal wave)",
-    "5.74: exact aligned growth rate",
-    "5.74 (text): O(1/beta) correction, from 5.74 and from 5.67 as eta -> infinity",
-    "5.75: exact aligned dispersion relation (oblique wave)",
 ]
 ERRATA = [
     "5.34: omega_0^2 to O(k^2) (isotropic)",
     "5.40: long-wave expansion of the dispersion relation",
     "5.43: J2 in closed form",
-    "5.56: denominator of omega_1 to O(k^2)",
-    "5.65: first-order correction omega_1 to O(k^2)",
 ]
 EXPECTED = {**{i: "confirmed" for i in CONFIRMED}, **{i: "erratum" for i in ERRATA}}
 
-EPSILON, N_VOLUME = 0.01, 1.0
 
 
 @pytest.fixture(scope="module")
@@ -94,7 +78,7 @@ def test_status_and_implementation(fid):
 
 
 def test_the_implementations_checked(results):
-    assert sum(FORMULAS[i].implementation is not None for i in FORMULAS) == 19
+    assert sum(FORMULAS[i].implementation is not None for i in FORMULAS) == 13
 
 
 def test_errata_carry_a_note_and_differ_well_beyond_the_numeric_threshold(results):
@@ -104,9 +88,9 @@ def test_errata_carry_a_note_and_differ_well_beyond_the_numeric_threshold(result
 
 
 def test_the_checks_are_fast(results):
-    # measured ~18 s on the 2-core machine (shared sub-derivations are cached); the bound
+    # measured ~10 s on the 2-core machine (shared sub-derivations are cached); the bound
     # leaves room for a slower runner
-    assert sum(r.wall_s for r in results.values()) < 60
+    assert sum(r.wall_s for r in results.values()) < 40
 
 
 # ----------------------------------------------------------------------------------------
@@ -143,7 +127,7 @@ def test_exact_root_tends_to_the_long_wave_limits():
     # differs from them by O(k*^2) ~ 1e-6
     assert float(_exact_sigma(1e-3, 0)) == pytest.approx(1.0, abs=1e-5)
     assert float(_exact_sigma(1e-3, 0.7)) == pytest.approx(
-        math.sqrt(2.5 * susp.J1(0.7)), abs=1e-5)
+        math.sqrt(2.5 * averages.J1(0.7)), abs=1e-5)
 
 
 def test_erratum_534_the_k2_term_of_omega0_squared_has_no_factor_N():
@@ -173,7 +157,7 @@ def test_erratum_540_leading_term_against_the_exact_root():
     printed = FORMULAS["5.40: long-wave expansion of the dispersion relation"].printed()
     printed = printed.subs(sample)
     assert float(derived) == pytest.approx(float(exact), abs=1e-6)
-    assert float(derived) == pytest.approx(-susp.J1(0.7) / 2, rel=1e-12)
+    assert float(derived) == pytest.approx(-averages.J1(0.7) / 2, rel=1e-12)
     assert abs(float(printed) - float(exact)) > 1e-2
     # at eta = 0 the printed bracket gives omega_0^2 = -4 N lambda2 / 15 (sigma_m = sqrt(4/3))
     pk, pz = ch5.p_vec.dot(ch5.x_hat), sp.cos(ch5.theta)
@@ -190,60 +174,8 @@ def test_erratum_543_J2_against_mpmath_quadrature():
         derived = sp.N(ch5.J2_closed_form().subs(ch5.eta, eta), 35)
         printed = sp.N(FORMULAS["5.43: J2 in closed form"].printed().subs(ch5.eta, eta), 35)
         assert abs(derived - exact) < 1e-28 * abs(exact)
-        assert susp.J2_closed_form(float(eta)) == pytest.approx(float(exact), rel=1e-12)
+        assert averages.J2_closed_form(float(eta)) == pytest.approx(float(exact), rel=1e-12)
         assert abs(printed - exact) > 0.1
-
-
-def _grid(n_u=96, n_phi=48):
-    """Gauss-Legendre in u times the trapezoid in phi (exact for the smooth periodic part)."""
-    x, w = np.polynomial.legendre.leggauss(n_u)
-    phi = 2 * np.pi * np.arange(n_phi) / n_phi
-    return x[:, None], phi[None, :], w[:, None] * (2 * np.pi / n_phi)
-
-
-def test_erratum_556_the_k2_coefficient_is_9_over_2_J2():
-    # int F / D^2 dp by 2D quadrature at small k, omega_0 = 2i, lambda2 = N = 1, eta = 0.7;
-    # (-omega_0^3/(N lambda2)) int F/D^2 = J1 + c (lambda2 k/omega_0)^2 J2 + O(k^4)
-    eta, omega0, lam2, k = 0.7, 2j, 1.0, 0.05
-    u, phi, w = _grid()
-    s = np.sqrt(1 - u * u)
-    x = s * np.cos(phi)
-    Z = float(susp.base_state_normalization(eta))
-    Psi = np.exp(-2 * eta * u * u) / (2 * np.pi * Z)
-    F_over_N = Psi * x * u * (3 + 4 * eta * s * s) / k            # (5.44), N = 1
-    D = omega0 + lam2 * k * x * u
-    integral = np.sum(w * F_over_N / D**2)
-    a2 = (lam2 * k / omega0) ** 2
-    c = ((-omega0**3 / lam2) * integral - susp.J1(eta)) / (a2 * susp.J2(eta))
-    assert c.real == pytest.approx(4.5, rel=1e-3)       # O(a^2) = 6e-4 relative
-    assert abs(c.real - 3 / 8) > 4
-
-
-def test_erratum_565_against_the_spectral_solution():
-    # Pe (sigma - sigma_0) -> Im(omega_1)/omega_m for Pe -> inf at fixed eta (5.49): its
-    # k*^2 coefficient from the spherical-harmonic solution of (5.25) (theory.sphere) and
-    # the exact base-state root (theory.suspension.growth_rate), at k* = 0.1
-    eta, Pe, k_star = 0.7, 1e6, 0.1
-    co = susp.coefficients(EPSILON)
-    omega_m, k_m = susp.isotropic_scales(EPSILON, N_VOLUME)
-    beta = co.A * Pe / (4 * co.lambda3 * eta)
-
-    def direct_effect(ks):
-        return Pe * (sphere.growth_rate(ks, beta, Pe, EPSILON, N_VOLUME, M=20)
-                     - susp.growth_rate(ks, eta))
-
-    measured = (direct_effect(k_star) - direct_effect(0.0)) / k_star**2
-    sample = ch5.material(EPSILON, N_VOLUME, eta=sp.Rational(7, 10))
-
-    def k2_coefficient(expr):
-        expr = expr.subs({s: sample[s.name] for s in expr.free_symbols if s.name in sample})
-        return float(sp.im(sp.expand(expr).coeff(ch5.k, 2))) * k_m**2 / omega_m
-
-    derived = k2_coefficient(ch5.omega_1())
-    printed = k2_coefficient(FORMULAS["5.65: first-order correction omega_1 to O(k^2)"].printed())
-    # O(k*^4) and O(1/Pe) make the measured value ~1.5% lower than the k* -> 0 limit
-    assert measured == pytest.approx(derived, rel=0.05)
-    assert abs(measured - printed) > 0.5 * abs(derived)
 
 
 # ----------------------------------------------------------------------------------------
@@ -276,7 +208,7 @@ def test_orientational_divergence_counts_the_normal_part():
 def test_delta_reduction_follows_5_68_and_5_69():
     theta = ch5.theta
     h = sp.cos(theta) ** 3 + sp.sin(theta) + theta**2
-    c0, c1, c2 = ch5.reduce_delta(h * ch5._delta(2))
+    c0, c1, c2 = ch5.reduce_delta(h * ch5.delta_theta(2))
     at = {theta: sp.pi / 2}
     assert sp.simplify(c0 - h.diff(theta, 2).subs(at)) == 0
     assert sp.simplify(c1 + 2 * h.diff(theta).subs(at)) == 0

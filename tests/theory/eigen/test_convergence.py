@@ -15,8 +15,8 @@ from theory.eigen.benchmark import compare_methods, eigenvalues_at, error_table
 
 
 def _slope(rows):
-    n = np.array([r["n"] for r in rows], dtype=float)
-    e = np.array([r["error"] for r in rows])
+    n = np.array([r.n for r in rows], dtype=float)
+    e = np.array([r.error for r in rows])
     return -np.polyfit(np.log(n), np.log(e), 1)[0]
 
 
@@ -32,7 +32,7 @@ def test_fem_order_four():
 
 def test_galerkin_spectral_and_stable():
     rows = error_table("galerkin", [12, 16, 20, 24, 48, 100, 200])
-    errors = [r["error"] for r in rows]
+    errors = [r.error for r in rows]
     assert errors[0] > 1e-5 and errors[2] < 1e-9  # geometric: 1e-4 -> 5e-11 in 8 modes
     assert max(errors[3:]) < 1e-13  # and stays at round-off up to N = 200
 
@@ -59,9 +59,9 @@ def test_generic_problem_with_variable_bending():
 def test_benchmark_targets():
     out = compare_methods(repeats=3, fd_resolutions=(128, 256, 512),
                           fem_resolutions=(16, 32), galerkin_resolutions=(24,))
-    assert out["galerkin"]["error"] < 1e-10
-    assert out["galerkin"]["time"] < 0.05  # target 20 ms; slack for a loaded CI machine
-    assert out["speedup_vs_fd_extrapolated"] > 100
+    assert out.galerkin.error < 1e-10
+    assert out.galerkin.time < 0.05  # target 20 ms; slack for a loaded CI machine
+    assert out.speedup_vs_fd_extrapolated > 100
 
 
 def test_solver_validation():

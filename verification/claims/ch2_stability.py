@@ -3,25 +3,20 @@ appendix A) and the stretch-coil transition in compressional flow (section 2.6.2
 
 Predictions come from the interval eigenproblems of :mod:`theory.eigen` and the
 Ginzburg–Landau amplitude of :mod:`theory.stretch_coil`; the measurements are the filament
-solver in compressional flow (:mod:`verification.buckling_runs`), the Langevin integrator
-(:mod:`solvers.langevin`) and mpmath quadrature.
+solver in compressional flow (:mod:`verification.measurements.compression`), the Langevin
+integrator (:mod:`verification.measurements.langevin`) and mpmath quadrature. The figures
+(:mod:`verification.figures.ch2_stability`) reuse the bisection through
+:func:`threshold_bracket` and the Landau constants through :func:`stretch_coil_constants`.
 """
 
 from __future__ import annotations
 
-from functools import cache
-
 import mpmath as mp
 import numpy as np
 
-from solvers.langevin import histogram_density, simulate_cubic_langevin
+from solvers.langevin import histogram_density
 from theory.eigen import buckling_modes, stretched_modes, threshold_growth_coefficient
-from theory.extension import (
-    biharmonic_eigenvalue,
-    biharmonic_mode,
-    end_variance,
-    fluctuation_variance,
-)
+from theory.extension import biharmonic_eigenvalue
 from theory.stretch_coil import (
     amplitude_density,
     landau_constants,
@@ -29,12 +24,18 @@ from theory.stretch_coil import (
     pitchfork_amplitude,
 )
 
-from .buckling_runs import bracket_buckling_threshold, compression_growth_rate
-from .compare import worst_point
-from .figures import pyplot
-from .registry import Part, claim, figure
+from ..constants import EPSILON
+from ..measurements import cached
+from ..measurements.compare import worst_point
+from ..measurements.compression import bracket_buckling_threshold, compression_growth_rate
+from ..measurements.langevin import cubic_langevin
+from ..registry import Part, claim
 
-EPSILON = 0.01
+__all__ = ["QUOTED_THRESHOLDS", "BRACKET", "LP_OVER_L", "LANGEVIN_M", "MODES", "TIME_DOMAIN",
+           "LANGEVIN", "threshold_bracket", "stretch_coil_constants",
+           "extension_modes_claim", "buckling_thresholds_claim", "stretch_coil_density_claim",
+           "stretch_coil_mean_claim"]
+
 #: Thresholds quoted in thesis section 3.1 (after Young & Shelley 2007): 1478, 7000, 17000,
 #: with the precision of the quote (last significant digit).
 QUOTED_THRESHOLDS = ((1478.0, 0.5), (7000.0, 500.0), (17000.0, 500.0))
@@ -75,8 +76,10 @@ def extension_modes_claim(res):
 
 
 # -- ch2.buckling.thresholds ---------------------------------------------------------------
-@cache
-def _bracket(N, dt):
+@cached
+def threshold_bracket(N, dt):
+    """Bisection of the first compressional threshold from :data:`BRACKET` to 2 % at
+    resolution ``N``, ``dt`` (cached)."""
     return bracket_buckling_threshold(*BRACKET, rel_width=0.02, N=N, dt=dt)
 
 
@@ -105,7 +108,7 @@ def buckling_thresholds_claim(res):
             predicted=quoted, measured=float(value), tolerance=precision / quoted,
             reason="the thesis quotes the thresholds rounded to this last digit",
             error_indicator={"drift": float(modes.errors[n - 1])}, resolution=resolution))
-    bracket = _bracket(res["N"], res["dt"])
+    bracket = threshold_bracket(res["N"], res["dt"])
     grow = compression_growth_rate(bracket.hi, EPSILON, N=res["N"], dt=res["dt"])
     length = {"max_length_error": grow.error_indicator["max_length_error"]}   # run at hi
     mu_cr = float(modes.eigenvalues[0])
@@ -125,8 +128,9 @@ def buckling_thresholds_claim(res):
             threshold_growth_coefficient(EPSILON)), measured=float(slope), tolerance=0.02,
         reason="the secant over a 1.6 % bracket has O(bracket) curvature error plus the fit "
         "windows' sensitivity (~1e-3)",
-        note=f"the thesis's projected gamma = lambda1 A1/mu_cr = {_constants().gamma:.4f} "
-        "(eq. 2.48) assumes orthogonal modes; L is not self-adjoint",
+        note="the thesis's projected gamma = lambda1 A1/mu_cr = "
+        f"{stretch_coil_constants().gamma:.4f} (eq. 2.48) assumes orthogonal modes; L is not "
+        "self-adjoint",
         error_indicator=length, resolution=bracket.resolution))
     overlap = _mode_overlap(grow.s, grow.shape, modes.mode(0, grow.s))
     parts.append(Part(
@@ -139,18 +143,18 @@ def buckling_thresholds_claim(res):
 
 
 # -- ch2.stretch-coil.density / .mean --------------------------------------------------------
-@cache
-def _constants(lp_over_L=10.0):
+@cached
+def stretch_coil_constants(lp_over_L=10.0):
+    """Landau constants of the first buckling mode at ``lp_over_L`` [thesis eq. 2.48]
+    (:func:`theory.stretch_coil.landau_constants`, cached)."""
     return landau_constants(EPSILON, lp_over_L)
 
 
-@cache
-def _langevin(m, n_walkers, n_steps, dt, seed):
-    k = _constants()
-    burn_in = n_steps // 4
-    return simulate_cubic_langevin(m, k.gamma, k.omega, k.sigma, dt=dt, n_walkers=n_walkers,
-                                   n_steps=n_steps, burn_in=burn_in, sample_every=10,
-                                   seed=seed)
+def _langevin(m, res):
+    """The Langevin ensemble at ``m`` with the constants at lp/L = 10 (cached run)."""
+    k = stretch_coil_constants()
+    return cubic_langevin(m, k.gamma, k.omega, k.sigma, res["n_walkers"], res["n_steps"],
+                          res["dt"], res["seed"])
 
 
 def _bin_averaged_density(edges, m, k):
@@ -166,10 +170,10 @@ def _bin_averaged_density(edges, m, k):
 def stretch_coil_density_claim(res):
     """The long-run histogram of |a| from the Langevin equation (2.48) is the stationary
     density (2.50), with the constants of the first buckling mode at lp/L = 10."""
-    k = _constants()
+    k = stretch_coil_constants()
     parts = []
     for suffix, m in LANGEVIN_M.items():
-        run = _langevin(m, res["n_walkers"], res["n_steps"], res["dt"], res["seed"])
+        run = _langevin(m, res)
         top = 4.0 * (k.sigma / k.omega) ** 0.25 + np.sqrt(max(m, 0.0) * k.gamma / k.omega)
         centers, density, stderr, edges = histogram_density(run.samples, bins=40,
                                                             range=(0.0, top))
@@ -206,7 +210,7 @@ def _mean_by_quadrature(m, k):
 def stretch_coil_mean_claim(res):
     """The mean amplitude (2.51)-(2.52) equals the quadrature of the density (2.50), the
     Langevin ensemble mean, and the pitchfork sqrt(gamma m / 2 omega) as sigma -> 0."""
-    k = _constants()
+    k = stretch_coil_constants()
     parts = []
     for suffix, m in LANGEVIN_M.items():
         predicted = float(mean_amplitude(m, k.gamma, k.omega, k.sigma))
@@ -215,7 +219,7 @@ def stretch_coil_mean_claim(res):
             predicted=predicted, measured=_mean_by_quadrature(m, k), tolerance=1e-12,
             reason="both exact; the closed form uses scaled Bessel functions and erfcx "
             "(2.6e-14 worst on a grid of m, sigma in the tests)"))
-        run = _langevin(m, res["n_walkers"], res["n_steps"], res["dt"], res["seed"])
+        run = _langevin(m, res)
         parts.append(Part(
             suffix=f"langevin.{suffix}", quantity=f"<a> at m = {m:g} vs Langevin <|a|>",
             predicted=predicted, measured=float(run.mean_abs), tolerance=0.01,
@@ -232,107 +236,3 @@ def stretch_coil_mean_claim(res):
         reason="deterministic limit: the relative correction is 3/(4 kappa^2) ~ 7e-10 at "
         "kappa = m gamma/sqrt(omega sigma) ~ 3e4"))
     return parts
-
-
-# -- figures -------------------------------------------------------------------------------
-FIG_SIGMAS = (0.0, 1.0, 10.0, 100.0)
-
-
-@figure("fig2.12", title="Local variance of thermal fluctuations V(x) (thesis fig. 2.12)")
-def fig2_12(fidelity):
-    plt = pyplot()
-    x = np.linspace(-0.5, 0.5, 201)
-    fig, ax = plt.subplots(figsize=(5.5, 3.6))
-    for sig in FIG_SIGMAS:
-        ax.plot(x, fluctuation_variance(x, sig, 1.0), label=rf"$\tilde\Sigma = {sig:g}$")
-    ax.set(xlabel="$x/L$", ylabel=r"$V(x)\,\ell_p/L^3$", yscale="log")
-    ax.legend(title="eq. 2.43 (all modes)", fontsize=8)
-    fig.tight_layout()
-    return fig
-
-
-@figure("fig2.13", title="Variance of end fluctuations vs strain rate (thesis fig. 2.13)")
-def fig2_13(fidelity):
-    plt = pyplot()
-    sig = np.concatenate([[0.0], np.logspace(-2, 4, 49 if fidelity == "quick" else 121)])
-    Ve = end_variance(sig, 1.0)
-    fig, ax = plt.subplots(figsize=(5, 3.6))
-    ax.loglog(sig[1:], Ve[1:], "k-", label="eq. 2.43")
-    ax.axhline(Ve[0], color="0.6", ls=":", label=r"$\tilde\Sigma = 0$: 1/105")
-    ax.set(xlabel=r"$\tilde\Sigma$", ylabel=r"$V_e\,\ell_p/L^3$")
-    ax.legend()
-    fig.tight_layout()
-    return fig
-
-
-@figure("figA.1", title="Eigenfunctions of D_0 and D_100 (thesis fig. A.1)")
-def figA_1(fidelity):
-    plt = pyplot()
-    x = np.linspace(-0.5, 0.5, 301)
-    modes = stretched_modes(100.0, 4)
-    fig, ax = plt.subplots(figsize=(5.5, 3.6))
-    for n in range(4):
-        line, = ax.plot(x, biharmonic_mode(n + 1, x), label=f"$W^{{({n + 1})}}$")
-        w = modes.mode(n, np.pi * x)
-        ax.plot(x, np.real(w) * np.sign(np.real(w[-1])), "--", color=line.get_color())
-    ax.set(xlabel="$x/L$", ylabel="$W^{(n)}$")
-    ax.legend(title=r"solid: $D_0$; dashed: $D_{100}$", fontsize=8)
-    fig.tight_layout()
-    return fig
-
-
-@figure("fig2.14", title="Buckling modes in compressional flow (thesis fig. 2.14)")
-def fig2_14(fidelity):
-    plt = pyplot()
-    modes = buckling_modes(EPSILON, 3)
-    s = np.linspace(-0.5, 0.5, 201)
-    fig, axes = plt.subplots(1, 3, figsize=(10, 2.8), sharey=True)
-    res = TIME_DOMAIN[fidelity]
-    grow = compression_growth_rate(_bracket(res["N"], res["dt"]).hi, EPSILON, N=res["N"],
-                                   dt=res["dt"])
-    for n, ax in enumerate(axes):
-        phi = modes.mode(n, s)
-        ax.plot(s, phi / np.max(np.abs(phi)), "k-")
-        ax.set(title=rf"$\bar\mu_{{cr}}^{{({n + 1})}} = {modes.eigenvalues[n]:.0f}$",
-               xlabel="$s$")
-    every = max(1, len(grow.s) // 20)
-    axes[0].plot(grow.s[::every], grow.shape[::every], "o", mfc="none",
-                 label="solver, growing")
-    axes[0].legend(fontsize=8)
-    axes[0].set_ylabel(r"$\phi^{(n)}$ (max 1)")
-    fig.tight_layout()
-    return fig
-
-
-@figure("fig2.16", title="Stationary density of the first-mode amplitude (thesis fig. 2.16)")
-def fig2_16(fidelity):
-    plt = pyplot()
-    k = _constants()
-    a = np.linspace(0.0, 0.45, 400)
-    fig, ax = plt.subplots(figsize=(5.5, 3.6))
-    for m in (-400.0, -200.0, 0.0, 200.0, 400.0, 800.0):
-        ax.plot(a, amplitude_density(a, m, k.gamma, k.omega, k.sigma), label=f"m = {m:g}")
-    ax.set(xlabel="$a$", ylabel=r"$\psi_S(a)$",
-           title=rf"eq. 2.50, $\sigma = {k.sigma:.2f}$ ($\ell_p/L = 10$)")
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    return fig
-
-
-@figure("fig2.17", title="Mean amplitude of the first buckled mode (thesis fig. 2.17)")
-def fig2_17(fidelity):
-    plt = pyplot()
-    mu = np.linspace(500.0, 3000.0, 300)
-    fig, ax = plt.subplots(figsize=(5.5, 3.6))
-    for label, lp in LP_OVER_L.items():
-        k = _constants(lp)
-        ax.plot(mu, mean_amplitude(mu - k.mu_cr, k.gamma, k.omega, k.sigma),
-                label=rf"$\ell_p/L = {label}$")
-    k = _constants()
-    ax.plot(mu, pitchfork_amplitude(mu - k.mu_cr, k.gamma, k.omega), "k--",
-            label="pitchfork")
-    ax.axvline(k.mu_cr, color="0.7", lw=0.8)
-    ax.set(xlabel=r"$\bar\mu$", ylabel=r"$\langle a\rangle$")
-    ax.legend(title="eq. 2.51", fontsize=8)
-    fig.tight_layout()
-    return fig

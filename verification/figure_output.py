@@ -1,4 +1,5 @@
-"""Render registered thesis figures to PNG.
+"""Render registered thesis figures to PNG (the figure functions are in
+:mod:`verification.figures`).
 
 A figure function (registered with :func:`verification.registry.figure`) takes the fidelity
 (``"quick"`` or ``"paper"``) and returns a :class:`matplotlib.figure.Figure`. Writing uses
@@ -17,6 +18,9 @@ from typing import TextIO
 
 from .registry import Figure
 
+__all__ = ["DPI", "Written", "pyplot", "use_agg", "write_figure", "write_figures"]
+
+#: Default resolution of the written PNG files (dots per inch).
 DPI = 120
 
 

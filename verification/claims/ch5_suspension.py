@@ -2,10 +2,12 @@
 (sections 5.3.2-5.3.5, figs. 5.2, 5.3, 5.7, 5.8).
 
 Predictions: the asymptotic and exact results of :mod:`theory.suspension` (the isotropic
-Koch-Shaqfeh relation 5.30, the base-state relation 5.44 and its long-wave form 5.41, the
-first-order direct effects 5.66-5.67, the aligned state 5.73-5.74). Measurement: the full
+Koch-Shaqfeh relation 5.30, the base-state relation 5.44 and its long-wave form 5.41) and
+:mod:`theory.suspension_direct_effects` (the first-order direct effects 5.66-5.67, the
+aligned state 5.73-5.74). Measurement: the full
 eigenvalue problem (5.25) on the sphere of orientations by spherical harmonics to degree
-``M`` (:func:`theory.sphere.growth_rate`, appendix E), epsilon = 0.01 and N = 1 as in the
+``M`` (:func:`theory.sphere.growth_rate`, appendix E; cached in
+:mod:`verification.measurements.suspension_spectral`), epsilon = 0.01 and N = 1 as in the
 thesis. Tolerances are built from two measured or computed numbers, stated per part: the
 spectral solver's convergence indicator (the change from M to M + 6) and the size of the
 terms the prediction neglects.
@@ -16,12 +18,21 @@ from __future__ import annotations
 import numpy as np
 
 from theory import suspension as sus
+from theory import suspension_averages as averages
+from theory import suspension_direct_effects as effects
+from theory import suspension_dispersion as dispersion
 
-from .registry import Part, claim
-from .suspension_runs import EPSILON, N, Pe_for, beta_for, spectral
+from ..constants import EPSILON, THESIS_M
+from ..constants import VOLUME_FRACTION as N
+from ..measurements.suspension_spectral import Pe_for, beta_for, spectral
+from ..registry import Part, claim
 
-SPECTRAL = {"quick": {"M": 30}, "paper": {"M": 30}}        # the thesis's M = 30
-TRADE = [{"M": M} for M in (12, 18, 24, 30)]
+__all__ = ["SPECTRAL", "TRADE", "INDICATOR_SAFETY", "SPECTRAL_FLOOR", "BROWNIAN_BETA",
+           "BROWNIAN_K2_PE", "brownian_k2_part", "printed_5_65_excess", "isotropic_claim",
+           "base_state_claim", "brownian_claim", "flexibility_claim", "aligned_claim"]
+
+SPECTRAL = {"quick": {"M": THESIS_M}, "paper": {"M": THESIS_M}}
+TRADE = [{"M": M} for M in (12, 18, 24, THESIS_M)]
 #: A spectral error bound is this many times the convergence indicator |sigma_M - sigma_M+6|
 #: (the indicator decreases geometrically in M, so it bounds the error of the larger M).
 INDICATOR_SAFETY = 3.0
@@ -74,7 +85,7 @@ def _coefficient_part(quantity, predicted, run, eta, scale, name, M):
     """The first-order coefficient itself, ``(sigma_m - sigma_m(eta)) * scale`` with
     ``scale`` = Pe or beta, against ``predicted``: the relative second-order term is the
     first-order correction |predicted| / scale."""
-    measured = (run.sigma - float(sus.long_wave_growth_rate(eta))) * scale
+    measured = (run.sigma - float(dispersion.long_wave_growth_rate(eta))) * scale
     second_order = abs(predicted) / scale
     return Part(
         quantity=quantity, predicted=float(predicted), measured=float(measured),
@@ -87,7 +98,7 @@ def _coefficient_part(quantity, predicted, run, eta, scale, name, M):
 
 def _direct_effects(beta, Pe):
     """Size of the neglected direct effects on sigma (Brownian + flexibility, 5.3.4)."""
-    brownian, flexible = sus.direct_effect_sizes(beta, Pe, EPSILON, N)
+    brownian, flexible = effects.direct_effect_sizes(beta, Pe, EPSILON, N)
     return float(brownian + flexible)
 
 
@@ -102,7 +113,7 @@ def isotropic_claim(res):
     parts = []
     for k in ISOTROPIC_KS:
         run = spectral(k, ISOTROPIC_BETA, ISOTROPIC_PE, M)
-        parts.append(_part(f"sigma(k* = {k:g}), eta = 0", sus.isotropic_growth_rate(k), run,
+        parts.append(_part(f"sigma(k* = {k:g}), eta = 0", dispersion.isotropic_growth_rate(k), run,
                            2 * neglected, f"2 x {why}", f"k{k:g}", M))
     # The O(k*^2) coefficient: (sigma(k) - sigma(0)) / k^2 = C + D k^2, Richardson in k^2.
     s0 = spectral(0.0, ISOTROPIC_BETA, ISOTROPIC_PE, M)
@@ -113,8 +124,8 @@ def isotropic_claim(res):
     noise = sum(_spectral_bound(r) for r in (s0, r1, r2)) / k1**2 * 2
     # the direct Brownian term has a k*^2 part of its own: Im(omega_1) k*^2 / (omega_m Pe)
     eta = float(sus.anisotropy_parameter(ISOTROPIC_PE, ISOTROPIC_BETA, EPSILON))
-    brownian_k2 = abs(float(((sus.omega_1(1.0, eta, EPSILON, N)
-                              - sus.omega_1(0.0, eta, EPSILON, N)) / _omega_m()).imag))
+    brownian_k2 = abs(float(((effects.omega_1(1.0, eta, EPSILON, N)
+                              - effects.omega_1(0.0, eta, EPSILON, N)) / _omega_m()).imag))
     brownian_k2 /= ISOTROPIC_PE
     tol = noise + 2 * neglected + 1.5 * brownian_k2
     parts.append(Part(
@@ -139,18 +150,19 @@ def base_state_claim(res):
     for eta in BASE_ETAS:
         beta = beta_for(eta, BASE_PE)
         neglected = 2 * _direct_effects(beta, BASE_PE)
-        k_marg = float(sus.marginal_wavenumber(eta))
+        k_marg = float(dispersion.marginal_wavenumber(eta))
         for frac in BASE_FRACTIONS:
             k = frac * k_marg
             run = spectral(k, beta, BASE_PE, M)
-            parts.append(_part(f"sigma(k* = {k:.3g}), eta = {eta:g}", sus.growth_rate(k, eta),
-                               run, neglected, "2 x the direct-effect size at Pe = 1e12",
+            parts.append(_part(f"sigma(k* = {k:.3g}), eta = {eta:g}",
+                               dispersion.growth_rate(k, eta), run, neglected,
+                               "2 x the direct-effect size at Pe = 1e12",
                                f"eta{eta:g}.k{frac:g}km", M))
     for eta in COLLAPSE_ETAS:
-        predicted = float(sus.long_wave_growth_rate(eta))
+        predicted = float(dispersion.long_wave_growth_rate(eta))
         for Pe in COLLAPSE_PES:
             beta = beta_for(eta, Pe)
-            first_order = abs(float(sus.brownian_max_growth_rate(Pe, eta, EPSILON, N))
+            first_order = abs(float(effects.brownian_max_growth_rate(Pe, eta, EPSILON, N))
                               - predicted)
             run = spectral(0.0, beta, Pe, M)
             parts.append(_part(f"sigma_m, eta = {eta:g}, Pe = {Pe:.0e}", predicted, run,
@@ -172,10 +184,10 @@ def brownian_claim(res):
     parts = []
     for Pe in BROWNIAN_PES:
         eta = float(sus.anisotropy_parameter(Pe, BROWNIAN_BETA, EPSILON))
-        x = lam3 / (2 * omega_m) * float(sus.L1(eta) / sus.J1(eta)) / Pe
+        x = lam3 / (2 * omega_m) * float(averages.L1(eta) / averages.J1(eta)) / Pe
         run = spectral(0.0, BROWNIAN_BETA, Pe, M)
         parts.append(_part(f"sigma_m, beta = 1e6, Pe = {Pe:.0e}",
-                           sus.brownian_max_growth_rate(Pe, eta, EPSILON, N), run, x * x,
+                           effects.brownian_max_growth_rate(Pe, eta, EPSILON, N), run, x * x,
                            "the O(Pe^-2) term x^2, x = the first-order correction "
                            "(exact at eta = 0: sigma = -x + sqrt(x^2 + 1))",
                            _pe_suffix(Pe), M))
@@ -184,9 +196,9 @@ def brownian_claim(res):
     eta = float(sus.anisotropy_parameter(Pe, BROWNIAN_BETA, EPSILON))
     parts.append(_coefficient_part(
         "Pe (sigma_m - sigma_m(eta)), beta = 1e6, Pe = 1e6",
-        -lam3 / (2 * omega_m) * float(sus.L1(eta) / sus.J1(eta)),
+        -lam3 / (2 * omega_m) * float(averages.L1(eta) / averages.J1(eta)),
         spectral(0.0, BROWNIAN_BETA, Pe, M), eta, Pe, "Pe", M))
-    parts.append(_brownian_k2_part(M))
+    parts.append(brownian_k2_part(M))
     return parts
 
 
@@ -198,17 +210,17 @@ def _brownian_k2_fit(Pe, M):
     eta = float(sus.anisotropy_parameter(Pe, BROWNIAN_BETA, EPSILON))
     ks = np.array(BROWNIAN_KS)
     runs = [spectral(k, BROWNIAN_BETA, Pe, M) for k in ks]
-    shift = np.array([(r.sigma - float(sus.growth_rate(k, eta))) * Pe
+    shift = np.array([(r.sigma - float(dispersion.growth_rate(k, eta))) * Pe
                       for r, k in zip(runs, ks, strict=True)])
     measured = float(np.polyfit(ks**2, shift, 3)[2])
     truncation = abs(measured - float(np.polyfit(ks[:3] ** 2, shift[:3], 2)[1]))
     noise = 2 * sum(_spectral_bound(r) for r in runs) * Pe / ks[0] ** 2
-    predicted = float(((sus.omega_1(1.0, eta, EPSILON, N)
-                        - sus.omega_1(0.0, eta, EPSILON, N)) / _omega_m()).imag)
+    predicted = float(((effects.omega_1(1.0, eta, EPSILON, N)
+                        - effects.omega_1(0.0, eta, EPSILON, N)) / _omega_m()).imag)
     return measured, predicted, truncation, noise, runs, eta
 
 
-def _brownian_k2_part(M):
+def brownian_k2_part(M):
     """The O(k*^2) term of omega_1 (5.65, corrected) against the spectral solution at
     Pe = BROWNIAN_K2_PE. The O(Pe^-2) error of the comparison is estimated from the same
     fit at Pe / 10, where it is ten times larger."""
@@ -227,14 +239,14 @@ def _brownian_k2_part(M):
         suffix="k2-coefficient", error_indicator={"spectral_change": max(
             r.error_estimate for r in runs)}, resolution={"M": M},
         note=f"eta = {eta:.3g}, k* = {', '.join(f'{k:g}' for k in BROWNIAN_KS)}; printed "
-             f"(5.65) predicts {predicted + _printed_5_65_excess(eta):.4g}")
+             f"(5.65) predicts {predicted + printed_5_65_excess(eta):.4g}")
 
 
-def _printed_5_65_excess(eta):
+def printed_5_65_excess(eta):
     """Printed minus corrected k*^2 coefficient of Im(omega_1)/omega_m (3/8 in place of 9/2)."""
     c = sus.coefficients(EPSILON)
     omega_m, k_m = sus.isotropic_scales(EPSILON, N)
-    j1, j2, l1 = (float(f(eta)) for f in (sus.J1, sus.J2, sus.L1))
+    j1, j2, l1 = (float(f(eta)) for f in (averages.J1, averages.J2, averages.L1))
     return (4.5 - 0.375) * c.lambda2 * c.lambda3 / N * l1 * j2 / j1**3 * k_m**2 / omega_m
 
 
@@ -247,13 +259,13 @@ def flexibility_claim(res):
     omega_m = _omega_m()
     A = sus.coefficients(EPSILON).A
     eta = FLEXIBILITY_ETA
-    ratio = float(sus.L1(eta) / sus.J1(eta))
+    ratio = float(averages.L1(eta) / averages.J1(eta))
     parts = []
     for beta in FLEXIBILITY_BETAS:
         y = A / (8 * omega_m * eta) * ratio / beta
         run = spectral(0.0, beta, Pe_for(eta, beta), M)
         parts.append(_part(f"sigma_m, eta = 1, beta = {beta:g}",
-                           sus.flexible_max_growth_rate(beta, eta, EPSILON, N), run, y * y,
+                           effects.flexible_max_growth_rate(beta, eta, EPSILON, N), run, y * y,
                            "the O(beta^-2) term y^2, y = the first-order correction",
                            f"beta{beta:g}", M))
     beta = FLEXIBILITY_BETAS[-1]
@@ -278,7 +290,7 @@ def aligned_claim(res):
     M = res["M"]
     parts = []
     for beta in ALIGNED_BETAS:
-        predicted = float(sus.aligned_growth_rate(beta, EPSILON, N))
+        predicted = float(effects.aligned_growth_rate(beta, EPSILON, N))
         runs = [spectral(0.0, beta, Pe_for(eta, beta), M) for eta in ALIGNED_ETAS]
         sig = np.array([r.sigma for r in runs])
         h = 1.0 / np.array(ALIGNED_ETAS)
@@ -298,7 +310,3 @@ def aligned_claim(res):
                 "last_point_gap": abs(float(sig[-1]) - predicted)},
             resolution={"M": M}, note=f"eta = {', '.join(f'{e:g}' for e in ALIGNED_ETAS)}"))
     return parts
-
-
-__all__ = ["isotropic_claim", "base_state_claim", "brownian_claim", "flexibility_claim",
-           "aligned_claim"]

@@ -4,29 +4,29 @@ shared by the chapter 5 claims and figures.
 The "measurement" of chapter 5 is the full eigenvalue problem on the sphere of
 orientations, :func:`theory.sphere.growth_rate` (spherical harmonics to degree ``M``);
 the predictions it checks are the asymptotic and exact results of
-:mod:`theory.suspension`. Each call is cached on its arguments, so a claim and a figure
-that need the same point solve it once per process.
+:mod:`theory.suspension` and :mod:`theory.suspension_direct_effects`. Every calculation
+has the thesis's aspect ratio :data:`~verification.constants.EPSILON` and effective volume
+fraction :data:`~verification.constants.VOLUME_FRACTION`. Each call is cached on its
+arguments, so a claim and a figure that need the same point solve it once per process.
 """
 
 from __future__ import annotations
-
-from functools import cache
 
 import numpy as np
 
 from theory import sphere, suspension
 
-#: Aspect ratio and effective volume fraction of every spectral calculation in the thesis
-#: ("we use the value N = 1", section 5.3.2; epsilon = 0.01 throughout).
-EPSILON = 0.01
-N = 1.0
+from ..constants import EPSILON, VOLUME_FRACTION
+from . import cached
+
+__all__ = ["spectral", "spectral_sigma", "beta_for", "Pe_for"]
 
 
-@cache
+@cached
 def spectral(k_star: float, beta: float, Pe: float, M: int):
     """:func:`theory.sphere.growth_rate` with ``full_output=True`` (cached)."""
-    return sphere.growth_rate(float(k_star), float(beta), float(Pe), EPSILON, N, int(M),
-                              full_output=True)
+    return sphere.growth_rate(float(k_star), float(beta), float(Pe), EPSILON,
+                              VOLUME_FRACTION, int(M), full_output=True)
 
 
 def spectral_sigma(k_stars, beta: float, Pe: float, M: int):

@@ -1,7 +1,10 @@
 """Chapter 2 claims: a filament in shear and in extensional flow (sections 2.5.1, 2.6.1).
 
 The solver is the local slender-body model of section 2.5.1 (eq. 2.27), as in the
-thesis's simulations of these figures, with epsilon = 0.01.
+thesis's simulations of these figures, with epsilon = 0.01
+(:mod:`verification.measurements.filament_runs`). The figures of these scenes
+(:mod:`verification.figures.ch2_flows`) reuse the runs through :func:`rod_run`,
+:func:`buckling_run` and :func:`rod_orientation`.
 """
 
 from __future__ import annotations
@@ -11,12 +14,15 @@ import numpy as np
 from theory.extension import stretched_tension
 from theory.shear import rod_angle, rod_tension
 
-from .compare import worst_point
-from .figures import pyplot
-from .registry import Part, claim, figure
-from .runs import extension_steady, shear_rotation
+from ..constants import EPSILON, THESIS_N
+from ..measurements.compare import worst_point
+from ..measurements.filament_runs import extension_steady, shear_rotation
+from ..registry import Part, claim
 
-EPSILON = 0.01
+__all__ = ["ROD", "BUCKLING", "EXTENSION", "ROD_ANGLES", "ROD_MU_BAR", "ROD_T_END",
+           "BUCKLING_MU_BAR", "BUCKLING_T_END", "rod_run", "rod_orientation", "buckling_run",
+           "rod_angle_claim", "rod_tension_claim", "buckling_claim", "extension_tension_claim"]
+
 ROD_MU_BAR = 100.0            # nearly rigid: bending relaxes 100x faster than the shear
 ROD_ANGLES = {"17pi18": 17 * np.pi / 18, "10pi18": 10 * np.pi / 18}   # thesis fig. 2.5
 ROD_T_END = 20.0
@@ -25,16 +31,17 @@ BUCKLING_T_END = 12.0         # 17pi/18 -> about pi/18: one half-turn
 STRAIGHT_R = 0.99             # end-to-end distance below this: buckled
 TENSION_DEPARTURE = 0.2       # tension off the rigid parabola by more than this: departed
 
-ROD = {"quick": {"N": 17, "dt": 1e-2}, "paper": {"N": 256, "dt": 1e-4}}
-BUCKLING = {"quick": {"N": 64, "dt": 1e-3}, "paper": {"N": 256, "dt": 1e-4}}
-EXTENSION = {"quick": {"N": 17, "dt": 1e-4}, "paper": {"N": 256, "dt": 1e-5}}
+ROD = {"quick": {"N": 17, "dt": 1e-2}, "paper": {"N": THESIS_N, "dt": 1e-4}}
+BUCKLING = {"quick": {"N": 64, "dt": 1e-3}, "paper": {"N": THESIS_N, "dt": 1e-4}}
+EXTENSION = {"quick": {"N": 17, "dt": 1e-4}, "paper": {"N": THESIS_N, "dt": 1e-5}}
 
 
-def _rod_run(res, theta0):
+def rod_run(res, theta0):
+    """The shear run of the rod claims at resolution ``res`` from ``theta0`` (cached)."""
     return shear_rotation(ROD_MU_BAR, theta0, res["N"], res["dt"], ROD_T_END)
 
 
-def _rod_angle(run, theta0):
+def rod_orientation(run, theta0):
     """Gyration-tensor orientation [eq. 2.32] on the branch of theta0 (it is mod pi)."""
     angle = run.gyration_angle
     return angle + np.pi * np.round((theta0 - angle[0]) / np.pi)
@@ -46,8 +53,8 @@ def rod_angle_claim(res):
     """A nearly rigid straight filament in shear rotates as theta = acot(t + cot theta0)."""
     parts = []
     for suffix, theta0 in ROD_ANGLES.items():
-        run = _rod_run(res, theta0)
-        predicted, measured = worst_point(rod_angle(run.t, theta0), _rod_angle(run, theta0))
+        run = rod_run(res, theta0)
+        predicted, measured = worst_point(rod_angle(run.t, theta0), rod_orientation(run, theta0))
         parts.append(Part(
             suffix=suffix, quantity=f"theta(t), t in [0, {ROD_T_END:g}], worst point "
             "(scale: theta0)", predicted=predicted, measured=measured, scale=theta0,
@@ -63,8 +70,8 @@ def rod_tension_claim(res):
     """The tension of a rigid rod in shear is the parabola mu_bar sin(2 theta) s(1-s)/8(c-1)."""
     parts = []
     for suffix, theta0 in ROD_ANGLES.items():
-        run = _rod_run(res, theta0)
-        theta = _rod_angle(run, theta0)
+        run = rod_run(res, theta0)
+        theta = rod_orientation(run, theta0)
         predicted = rod_tension(run.s[None, :], theta[:, None], ROD_MU_BAR, EPSILON)
         p, m = worst_point(predicted, run.tension)
         parts.append(Part(
@@ -77,7 +84,8 @@ def rod_tension_claim(res):
     return parts
 
 
-def _buckling_run(res, mu_bar):
+def buckling_run(res, mu_bar):
+    """The perturbed shear run of the buckling claim from 17pi/18 (cached)."""
     return shear_rotation(mu_bar, ROD_ANGLES["17pi18"], res["N"], res["dt"], BUCKLING_T_END,
                           amplitude=1e-4)
 
@@ -85,7 +93,7 @@ def _buckling_run(res, mu_bar):
 def _buckling_measures(run, mu_bar):
     """(min end-to-end distance, max relative departure of T from the rigid parabola)."""
     R = np.linalg.norm(run.x[:, -1] - run.x[:, 0], axis=1)
-    theta = _rod_angle(run, ROD_ANGLES["17pi18"])
+    theta = rod_orientation(run, ROD_ANGLES["17pi18"])
     rigid = rod_tension(run.s[None, :], theta[:, None], mu_bar, EPSILON)
     departure = np.max(np.abs(run.tension - rigid)) / np.max(np.abs(rigid))
     return float(R.min()), float(departure)
@@ -98,7 +106,7 @@ def buckling_claim(res):
     tension departs from the rigid parabola; at mu_bar = 1e3 it stays straight."""
     parts = []
     for suffix, mu_bar in BUCKLING_MU_BAR.items():
-        run = _buckling_run(res, mu_bar)
+        run = buckling_run(res, mu_bar)
         R_min, departure = _buckling_measures(run, mu_bar)
         expected = 1.0 if suffix == "high" else 0.0
         note = f"min end-to-end distance {R_min:.4f}, max tension departure {departure:.3f}"
@@ -136,56 +144,3 @@ def extension_tension_claim(res):
             error_indicator=run.indicator(),
             resolution=run.resolution))
     return parts
-
-
-# -- figures -------------------------------------------------------------------------------
-@figure("fig2.5", title="Angle of a straight filament in shear (thesis fig. 2.5)")
-def fig2_5(fidelity):
-    plt = pyplot()
-    fig, ax = plt.subplots(figsize=(5, 3.6))
-    for (label, theta0), marker in zip(ROD_ANGLES.items(), "os", strict=True):
-        run = _rod_run(ROD[fidelity], theta0)
-        t = np.linspace(0, ROD_T_END, 400)
-        ax.plot(t, rod_angle(t, theta0), "k-", lw=1)
-        every = max(1, len(run.t) // 25)
-        pretty = label.replace("pi", r"\pi/")
-        ax.plot(run.t[::every], _rod_angle(run, theta0)[::every], marker, mfc="none",
-                label=rf"$\theta_0 = {pretty}$")
-    ax.set(xlabel="$t$ (units of $1/\\dot\\gamma$)", ylabel=r"$\theta$")
-    ax.legend(title="simulation; lines: eq. 2.30")
-    fig.tight_layout()
-    return fig
-
-
-@figure("fig2.6", title="Buckling of a flexible filament in shear, mu_bar = 4e5 (fig. 2.6)")
-def fig2_6(fidelity):
-    plt = pyplot()
-    run = _buckling_run(BUCKLING[fidelity], BUCKLING_MU_BAR["high"])
-    times = np.linspace(0, BUCKLING_T_END, 9)
-    fig, axes = plt.subplots(1, len(times), figsize=(13, 1.9))
-    for ax, t in zip(axes, times, strict=True):
-        x = run.x[np.argmin(np.abs(run.t - t))]
-        x = x - x.mean(axis=0)
-        ax.plot(x[:, 0], x[:, 1], "k-")
-        ax.set(xlim=(-0.6, 0.6), ylim=(-0.6, 0.6), aspect="equal", xticks=[], yticks=[],
-               title=f"t = {t:.1f}")
-    fig.tight_layout()
-    return fig
-
-
-@figure("fig2.7", title="Tension in a buckling filament vs the rigid rod (thesis fig. 2.7)")
-def fig2_7(fidelity):
-    plt = pyplot()
-    mu_bar = BUCKLING_MU_BAR["high"]
-    run = _buckling_run(BUCKLING[fidelity], mu_bar)
-    theta = _rod_angle(run, ROD_ANGLES["17pi18"])
-    fig, ax = plt.subplots(figsize=(6.5, 3.6))
-    for t, color in zip((2.0, 3.0, 4.0, 5.0), ("C0", "C1", "C2", "C3"), strict=True):
-        i = int(np.argmin(np.abs(run.t - t)))
-        ax.plot(run.s, run.tension[i], color=color, label=f"t = {run.t[i]:.1f}")
-        ax.plot(run.s, rod_tension(run.s, theta[i], mu_bar, EPSILON), "--", color=color)
-    ax.set(xlabel="$s$", ylabel="$T(s)$")
-    ax.legend(title="dashed: rigid rod,\neq. 2.28", fontsize=8, loc="upper left",
-              bbox_to_anchor=(1.02, 1.0))
-    fig.tight_layout()
-    return fig

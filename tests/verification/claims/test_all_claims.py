@@ -19,22 +19,16 @@ CONTRACT_IDS = {
     "ch2.stretch-coil.mean", "ch4.buckling.growth-rate", "ch4.buckling.modes",
     "ch5.isotropic", "ch5.base-state", "ch5.brownian", "ch5.flexibility", "ch5.aligned",
 }
-CONTRACT_FIGURES = {"fig2.5", "fig2.6", "fig2.7", "fig4.2", "fig4.3", "fig4.5", "fig4.6",
-                    "fig2.12", "fig2.13", "fig2.14", "fig2.16", "fig2.17", "figA.1",
-                    "fig4.8", "fig4.9", "fig4.10", "fig4.11", "fig4.12",
-                    "fig5.1", "fig5.2", "fig5.3", "fig5.5", "fig5.6", "fig5.7", "fig5.8",
-                    "fig5.9"}
 
 
 @pytest.fixture(scope="module")
 def registry():
-    load(verification.CLAIM_MODULES)
+    load(verification.claim_modules())
     return REGISTRY
 
 
 def test_contract_ids_are_registered(registry):
     assert CONTRACT_IDS <= set(registry.claims)
-    assert CONTRACT_FIGURES <= set(registry.figures)
 
 
 def test_every_quick_claim_passes(registry):
@@ -54,10 +48,3 @@ def test_a_claim_fails_when_the_resolution_is_too_coarse(registry):
     records = run_claim(registry.claims["ch2.shear.rod-angle"], "trade",
                         resolution={"N": 17, "dt": 0.4})
     assert records and not any(r.passed for r in records)
-
-
-@pytest.mark.parametrize("figure_id", sorted(CONTRACT_FIGURES))
-def test_figures_render(registry, figure_id):
-    fig = registry.figures[figure_id].func("quick")
-    assert fig.axes and all(ax.has_data() for ax in fig.axes)
-    matplotlib.pyplot.close(fig)

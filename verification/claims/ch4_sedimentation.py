@@ -2,8 +2,11 @@
 
 As in the thesis's simulations [section 4.2.2]: spheroidal thickness (constant c and
 F_g = -6 s(1-s)), constant bending stiffness B = 1, non-local hydrodynamics (the
-regularized operator of eq. 2.18), epsilon = 0.01. The theory is compared with the
-matching rotation coefficient A (stiffness "constant", eq. 4.37).
+regularized operator of eq. 2.18), epsilon = 0.01
+(:mod:`verification.measurements.filament_runs`). The theory is compared with the matching
+rotation coefficient A (stiffness "constant", eq. 4.37). The figures
+(:mod:`verification.figures.ch4_sedimentation`) reuse the runs through :func:`shape_run`,
+:func:`terminal_deflection` and :func:`rotation_run`.
 """
 
 from __future__ import annotations
@@ -11,12 +14,20 @@ from __future__ import annotations
 import numpy as np
 
 from theory import sedimentation as sed
+from theory.sedimentation_buckling import base_state_speed, base_state_tension
 
-from .compare import worst_point
-from .registry import Part, claim
-from .runs import normal_deflection, sedimentation
+from ..constants import EPSILON, STIFFNESS, THESIS_N
+from ..measurements.compare import worst_point
+from ..measurements.deflections import normal_deflection
+from ..measurements.filament_runs import sedimentation
+from ..registry import Part, claim
 
-EPSILON, STIFFNESS = 0.01, "constant"
+__all__ = ["ROTATION_BETA", "ROTATION_ANGLES", "ROTATION_T_END", "LINEAR_BETAS",
+           "HORSESHOE_BETAS", "SHAPE_T_END", "BASE", "SHAPE", "ROTATION", "MODEL_TOLERANCE",
+           "shape_run", "terminal_deflection", "rotation_run", "measured_kinematics",
+           "fitted_rotation_coefficient", "base_state_claim", "shape_claim", "rotation_claim",
+           "trajectory_claim"]
+
 ROTATION_BETA = 2.0                                                   # thesis fig. 4.5
 ROTATION_ANGLES = {"pi4": np.pi / 4, "pi16": np.pi / 16, "pi64": np.pi / 64}
 ROTATION_T_END = 120.0        # tan(theta) grows by exp(A t / beta) ~ 1e4: theta ~ pi/2
@@ -24,9 +35,9 @@ LINEAR_BETAS = (8.0, 2.0, 0.5, 0.1, 0.05, 0.02)                      # thesis fi
 HORSESHOE_BETAS = (0.01, 0.005, 0.0025, 0.00125)                      # thesis fig. 4.2c
 SHAPE_T_END = 0.5             # >> the slowest bending relaxation time 1/((c+1) beta k1^4)
 
-BASE = {"quick": {"N": 65, "dt": 1e-3}, "paper": {"N": 256, "dt": 1e-5}}
-SHAPE = {"quick": {"N": 65, "dt": 1e-3}, "paper": {"N": 256, "dt": 1e-5}}
-ROTATION = {"quick": {"N": 65, "dt": 5e-2}, "paper": {"N": 256, "dt": 1e-5}}
+BASE = {"quick": {"N": 65, "dt": 1e-3}, "paper": {"N": THESIS_N, "dt": 1e-5}}
+SHAPE = {"quick": {"N": 65, "dt": 1e-3}, "paper": {"N": THESIS_N, "dt": 1e-5}}
+ROTATION = {"quick": {"N": 65, "dt": 5e-2}, "paper": {"N": THESIS_N, "dt": 1e-5}}
 
 MODEL_TOLERANCE = ("spatial error O(h^2) (~0.5% at N = 65, see `trade`), the O(1/beta) "
                    "error of the two-timescale theory, and the O(epsilon) end error of the "
@@ -45,10 +56,10 @@ def base_state_claim(res):
         common = dict(error_indicator=run.indicator(), resolution=run.resolution)
         parts.append(Part(
             suffix=f"speed.{hydrodynamics}", quantity="sedimentation speed of the midpoint",
-            predicted=float(sed.base_state_speed(EPSILON)), measured=float(speed),
+            predicted=float(base_state_speed(EPSILON)), measured=float(speed),
             tolerance=2e-3, reason="the O(h^2) error of the centered T_s of the cubic T0 "
             "(2 h^2 ~ 5e-4 at N = 65); the non-local part vanishes on T_s - F_g = 1", **common))
-        predicted = sed.base_state_tension(run.s)
+        predicted = base_state_tension(run.s)
         p, m = worst_point(predicted, run.tension[-1])
         parts.append(Part(
             suffix=f"tension.{hydrodynamics}", quantity="T(s), worst point (scale: max |T0|)",

@@ -1,7 +1,8 @@
 """Chapter 4 figures: sedimenting filaments (thesis figs. 4.2, 4.3, 4.5, 4.6).
 
 Simulation symbols come from the same cached runs as the claims of
-:mod:`verification.ch4`; lines are the theory of section 4.3.
+:mod:`verification.claims.ch4_sedimentation`; lines are the theory of section 4.3
+(:mod:`theory.sedimentation`).
 """
 
 from __future__ import annotations
@@ -10,22 +11,23 @@ import numpy as np
 
 from theory import sedimentation as sed
 
-from .ch4 import (
-    EPSILON,
+from ..claims.ch4_sedimentation import (
     HORSESHOE_BETAS,
     LINEAR_BETAS,
     ROTATION,
     ROTATION_ANGLES,
     ROTATION_BETA,
     SHAPE,
-    STIFFNESS,
     measured_kinematics,
     rotation_run,
     terminal_deflection,
 )
-from .figures import pyplot
-from .registry import figure
-from .runs import sedimentation
+from ..constants import EPSILON, STIFFNESS
+from ..figure_output import pyplot
+from ..measurements.filament_runs import sedimentation
+from ..registry import figure
+
+__all__ = ["FIG42_BETA", "FIG42_THETA0", "FIG42_T_END", "fig4_2", "fig4_3", "fig4_5", "fig4_6"]
 
 FIG42_BETA, FIG42_THETA0, FIG42_T_END = 0.02, np.pi / 64, 2.0   # thesis fig. 4.2a-b
 LABELS = {"pi4": r"$\pi/4$", "pi16": r"$\pi/16$", "pi64": r"$\pi/64$"}

@@ -3,11 +3,12 @@ r"""Chapter 5 figures: stability of a sedimenting suspension of weakly flexible 
 
 Symbols are spectral solutions of the full eigenvalue problem (5.25) on the sphere of
 orientations, :func:`theory.sphere.growth_rate` (spherical harmonics to degree ``M``), taken
-from the cache of :mod:`verification.suspension_runs` that the chapter 5 claims share
-(:math:`\epsilon = 0.01`, :math:`\mathcal N = 1`). Lines are the theory of
+from the cache of :mod:`verification.measurements.suspension_spectral` that the chapter 5
+claims share (:math:`\epsilon = 0.01`, :math:`\mathcal N = 1`). Lines are the theory of
 :mod:`theory.suspension`: the base state (5.19), the base-state dispersion relation (5.44),
-its long-wave limit (5.41) and marginal wavenumber (5.46), and the first-order direct
-effects of Brownian motion (5.66) and flexibility (5.67). Growth rates
+its long-wave limit (5.41) and marginal wavenumber (5.46); and of
+:mod:`theory.suspension_direct_effects`: the first-order direct effects of Brownian motion
+(5.66) and flexibility (5.67), and the regimes of the phase diagram. Growth rates
 :math:`\sigma = \omega_I/\omega_m` and wavenumbers :math:`k^* = k/k_m` are scaled by the
 isotropic rigid-rod values (5.30, 5.34); :math:`\eta = A\,Pe/4\lambda_3\beta`.
 
@@ -26,15 +27,22 @@ from __future__ import annotations
 import numpy as np
 
 from theory import suspension as sus
+from theory import suspension_direct_effects as effects
+from theory import suspension_dispersion as dispersion
 
-from .figures import pyplot
-from .registry import figure
-from .suspension_runs import EPSILON, N, Pe_for, beta_for, spectral_sigma
+from ..constants import EPSILON, THESIS_M
+from ..constants import VOLUME_FRACTION as N
+from ..figure_output import pyplot
+from ..measurements.suspension_spectral import Pe_for, beta_for, spectral_sigma
+from ..registry import figure
+
+__all__ = ["SPECTRAL", "fig5_1", "fig5_2", "fig5_3", "fig5_5", "fig5_6", "fig5_7", "fig5_8",
+           "fig5_9"]
 
 #: Truncation degree and grids per fidelity; ``paper`` uses the thesis's M = 30.
 SPECTRAL = {
     "quick": {"M": 20, "n_k": 7, "per_decade": 1, "n_line": 60},
-    "paper": {"M": 30, "n_k": 25, "per_decade": 4, "n_line": 200},
+    "paper": {"M": THESIS_M, "n_k": 25, "per_decade": 4, "n_line": 200},
 }
 
 FIG51_ETAS = (0.0, 0.5, 1.0, 2.0, 5.0, 10.0)
@@ -74,7 +82,7 @@ def _omitted_note(ax, omitted, M):
 
 def _sweep_k(eta, n):
     """Wavenumber grid of a sweep: [0, min(1.25 k_m*(eta), FIG5_K_MAX)]."""
-    return np.linspace(0.0, min(1.25 * float(sus.marginal_wavenumber(eta)), FIG5_K_MAX), n)
+    return np.linspace(0.0, min(1.25 * float(dispersion.marginal_wavenumber(eta)), FIG5_K_MAX), n)
 
 
 def _k_sweep_panel(ax, cases, res, *, line_color=None):
@@ -90,7 +98,7 @@ def _k_sweep_panel(ax, cases, res, *, line_color=None):
                                rf"($\eta$ = {eta:.3g})")
         k_line = np.linspace(0.0, FIG5_K_MAX, res["n_line"])
         if line_color is None or marker == TRIO[0]:
-            ax.plot(k_line, sus.growth_rate(k_line, eta), "-",
+            ax.plot(k_line, dispersion.growth_rate(k_line, eta), "-",
                     color=line_color or points[0].get_color(),
                     label="eq. 5.44" if line_color else None)
     ax.axhline(0.0, color="0.7", lw=0.5)
@@ -158,7 +166,7 @@ def fig5_3(fidelity):
     a.set(xlabel=r"$\beta$", ylabel=r"$\sigma_m$", title="(a)")
     a.legend(fontsize=8)
     eta_line = np.geomspace(1e-4, 1e4, res["n_line"])
-    b.semilogx(eta_line, sus.long_wave_growth_rate(eta_line), "k-", label="eq. 5.41")
+    b.semilogx(eta_line, dispersion.long_wave_growth_rate(eta_line), "k-", label="eq. 5.41")
     b.set(xlabel=r"$\eta = A\,Pe/4\lambda_3\beta$", ylabel=r"$\sigma_m$", xlim=(1e-4, 1e4),
           title=f"(b) symbols: spectral, M = {res['M']}")
     b.legend(fontsize=8)
@@ -175,18 +183,18 @@ def fig5_5(fidelity):
     fig, (a, b, c) = plt.subplots(1, 3, figsize=(14, 4))
     k = np.linspace(0.0, 3.0, n)
     for eta in FIG55_ETAS:
-        a.plot(k, sus.growth_rate(k, eta), label=rf"$\eta$ = {eta:g}")
-    a.axhline(sus.ALIGNED_GROWTH_RATE, color="k", ls="--", lw=0.8,
+        a.plot(k, dispersion.growth_rate(k, eta), label=rf"$\eta$ = {eta:g}")
+    a.axhline(dispersion.ALIGNED_GROWTH_RATE, color="k", ls="--", lw=0.8,
               label=r"$\sqrt{5/2}$ (eq. 5.38)")
     a.set(xlabel="$k^*$", ylabel=r"$\sigma$", xlim=(0, 3), ylim=(0, 1.7),
           title="(a) eq. 5.44")
     a.legend(fontsize=7)
     eta = np.geomspace(1e-3, 1e4, n)
-    b.semilogx(eta, sus.long_wave_growth_rate(eta), "k-")
-    for level in (1.0, sus.ALIGNED_GROWTH_RATE):
+    b.semilogx(eta, dispersion.long_wave_growth_rate(eta), "k-")
+    for level in (1.0, dispersion.ALIGNED_GROWTH_RATE):
         b.axhline(level, color="0.6", ls=":", lw=0.8)
     b.set(xlabel=r"$\eta$", ylabel=r"$\sigma_m$", title=r"(b) $\sigma_m(\eta)$, eq. 5.41")
-    c.loglog(eta, sus.marginal_wavenumber(eta), "k-", label="eq. 5.46")
+    c.loglog(eta, dispersion.marginal_wavenumber(eta), "k-", label="eq. 5.46")
     c.loglog(eta, np.sqrt(4.0 * eta / 3.0), "k:", lw=0.8, label=r"$\sqrt{4\eta/3}$")
     c.set(xlabel=r"$\eta$", ylabel=r"$k_m^*$", title=r"(c) $k_m^*(\eta)$, eq. 5.46")
     c.legend(fontsize=8)
@@ -220,7 +228,7 @@ def fig5_7(fidelity):
     ax.semilogx(pes[ok], sig[ok], "o", mfc="none", label=f"spectral, M = {res['M']}")
     line = np.geomspace(*FIG57_PE_RANGE, res["n_line"])
     eta = sus.anisotropy_parameter(line, FIG57_BETA, EPSILON)
-    ax.semilogx(line, sus.brownian_max_growth_rate(line, eta, EPSILON, N), "k-",
+    ax.semilogx(line, effects.brownian_max_growth_rate(line, eta, EPSILON, N), "k-",
                 label="eq. 5.66")
     ax.set(xlabel="$Pe$", ylabel=r"$\sigma_m$", title=r"$\beta = 10^{6}$")
     ax.legend(fontsize=8)
@@ -241,7 +249,7 @@ def fig5_8(fidelity):
         omitted += int(np.sum(~ok))
         points = ax.semilogx(betas[ok], sig[ok], marker, mfc="none", label=_pe_label(Pe))
         eta = sus.anisotropy_parameter(Pe, line, EPSILON)
-        ax.semilogx(line, sus.flexible_max_growth_rate(line, eta, EPSILON, N), "-", lw=0.8,
+        ax.semilogx(line, effects.flexible_max_growth_rate(line, eta, EPSILON, N), "-", lw=0.8,
                     color=points[0].get_color())
     ax.set(xlabel=r"$\beta$", ylabel=r"$\sigma_m$", ylim=(0.0, 1.7),
            title=f"symbols: spectral (M = {res['M']}); lines: eq. 5.67")
@@ -266,10 +274,10 @@ def fig5_9(fidelity):
             sig[i, j], ok[i, j] = s[0], good[0]
     fig, ax = plt.subplots(figsize=(7.5, 6))
 
-    # regimes A-E (light shading, from theory.suspension.regime on a fine grid)
+    # regimes A-E (light shading, from theory.suspension_direct_effects.regime on a fine grid)
     fb, fp = np.meshgrid(np.geomspace(*PHASE_BETA, 241), np.geomspace(*PHASE_PE, 181))
-    letters = sus.regime(fb, fp, EPSILON, N)
-    names = sorted(sus.REGIMES)
+    letters = effects.regime(fb, fp, EPSILON, N)
+    names = sorted(effects.REGIMES)
     code = np.searchsorted(names, letters)
     shades = ["#ffffff", "#d9e8f5", "#f7e3c8", "#dcefd6", "#ead8ee"]
     ax.contourf(fb, fp, code, levels=np.arange(len(names) + 1) - 0.5, colors=shades,
@@ -287,7 +295,7 @@ def fig5_9(fidelity):
 
     # contours of the spectral sigma_m, unconverged points masked and hatched
     B, P = np.meshgrid(betas, pes)
-    cs = ax.contour(B, P, np.ma.masked_array(sig, ~ok), levels=sus.PHASE_CONTOUR_LEVELS,
+    cs = ax.contour(B, P, np.ma.masked_array(sig, ~ok), levels=effects.PHASE_CONTOUR_LEVELS,
                     colors="k", linewidths=1.0)
     ax.clabel(cs, fmt="%.2f", fontsize=7)
     if not ok.all():
@@ -297,7 +305,7 @@ def fig5_9(fidelity):
            ylabel="$Pe$")
     ax.set_title(rf"$\sigma_m$ contours (spectral, M = {res['M']}); hatched: not converged "
                  f"({int((~ok).sum())} of {ok.size} points)", fontsize=9)
-    legend = "\n".join(f"({k}) {v}" for k, v in sus.REGIMES.items())
+    legend = "\n".join(f"({k}) {v}" for k, v in effects.REGIMES.items())
     fig.text(0.01, 0.005, legend, fontsize=6.5, va="bottom")
     fig.tight_layout(rect=(0, 0.11, 1, 1))
     _label_eta_lines(ax)

@@ -1,6 +1,8 @@
+"""A predicted and a measured curve reduced to one pair (verification/measurements/compare.py)."""
+
 import numpy as np
 
-from verification.compare import worst_point
+from verification.measurements.compare import worst_point
 
 
 def test_worst_point_picks_the_largest_difference():

@@ -2,7 +2,7 @@
 
 import struct
 
-from verification.figures import write_figure, write_figures
+from verification.figure_output import write_figure, write_figures
 from verification.registry import Registry
 
 
