@@ -27,8 +27,9 @@ DOCUMENTED = ("theory", "solvers")
 
 def modules(package: str) -> list[str]:
     root = importlib.import_module(package)
-    return [package] + sorted(m.name for m in pkgutil.walk_packages(root.__path__,
-                                                                     package + "."))
+    found = pkgutil.walk_packages(root.__path__, package + ".")
+    # __main__ modules run their command on import.
+    return [package] + sorted(m.name for m in found if not m.name.endswith(".__main__"))
 
 
 ALL_MODULES = [name for package in PACKAGES for name in modules(package)]

@@ -22,6 +22,7 @@ from __future__ import annotations
 import fnmatch
 import importlib
 from collections.abc import Sequence
+from typing import TextIO
 
 from . import registry
 from .registry import FORMULAS, STATUSES, Formula, Result, check, compare, formula, not_derived
@@ -43,7 +44,18 @@ MODULES: tuple[str, ...] = (
 
 def load(modules: Sequence[str] | None = None) -> list[Formula]:
     """Import the chapter modules (default :data:`MODULES`), registering their formulas;
-    returns the registry."""
+    returns the registry.
+
+    Parameters
+    ----------
+    modules : sequence of str, optional
+        Dotted names of the modules to import; :data:`MODULES` when None.
+
+    Returns
+    -------
+    list of Formula
+        The registry :data:`registry.FORMULAS` (every formula registered so far).
+    """
     for name in MODULES if modules is None else modules:
         importlib.import_module(name)
     return registry.FORMULAS
@@ -52,7 +64,21 @@ def load(modules: Sequence[str] | None = None) -> list[Formula]:
 def select(patterns: Sequence[str] | None = None, *, include_slow: bool = False) -> list[Formula]:
     """Registered formulas whose equation label or ``"<equation>: <quantity>"`` id matches
     any fnmatch ``pattern`` (all when none), slow ones only with ``include_slow``; in the
-    order of :data:`MODULES`, and within a module in registration order."""
+    order of :data:`MODULES`, and within a module in registration order.
+
+    Parameters
+    ----------
+    patterns : sequence of str, optional
+        fnmatch patterns matched against the equation label and the id; all formulas
+        when None or empty.
+    include_slow : bool
+        Whether formulas marked ``slow`` are included.
+
+    Returns
+    -------
+    list of Formula
+        The matching registered formulas, in chapter order.
+    """
     chosen = []
     for f in registry.FORMULAS:
         if f.slow and not include_slow:
@@ -67,8 +93,23 @@ def select(patterns: Sequence[str] | None = None, *, include_slow: bool = False)
 
 
 def check_all(patterns: Sequence[str] | None = None, *, include_slow: bool = False,
-              progress=None) -> list[Result]:
-    """Load every module and check the selected formulas, in registration order."""
+              progress: TextIO | None = None) -> list[Result]:
+    """Load every module and check the selected formulas, in registration order.
+
+    Parameters
+    ----------
+    patterns : sequence of str, optional
+        fnmatch patterns selecting the formulas (see :func:`select`); all when None.
+    include_slow : bool
+        Whether formulas marked ``slow`` are checked.
+    progress : text stream, optional
+        Where a progress line per formula is printed (e.g. ``sys.stderr``); none when None.
+
+    Returns
+    -------
+    list of Result
+        One result per selected formula, in the order of :func:`select`.
+    """
     load()
     results = []
     chosen = select(patterns, include_slow=include_slow)

@@ -46,7 +46,7 @@ from theory.parameters import thickness_profile
 
 from .registry import formula
 
-__all__ = ["unit_integral", "value_at", "integral_from"]
+__all__ = ["unit_integral", "value_at", "integral_from", "P_moment", "in_s"]
 
 # ----------------------------------------------------------------------------------------
 # symbols (shared by the derived and the printed forms: matched by name)
@@ -111,9 +111,20 @@ def _log_polynomial(expr):
     return sp.Poly(e, s, _A, _B)
 
 
-def unit_integral(expr):
+def unit_integral(expr: sp.Expr) -> sp.Expr:
     r""":math:`\int_0^1` of a sum of :math:`s^k \ln^a s \ln^b(1-s)`, :math:`k \ge -1`, with
-    constant coefficients (exact; see :func:`_moment`)."""
+    constant coefficients (exact; see :func:`_moment`).
+
+    Parameters
+    ----------
+    expr : sympy.Expr
+        The integrand, in ``s`` with the logarithms ``ln(s)`` and ``ln(1 - s)``.
+
+    Returns
+    -------
+    sympy.Expr
+        The exact integral over :math:`0 < s < 1`, expanded.
+    """
     total = sp.Integer(0)
     for (k1, a, b), coeff in _log_polynomial(expr).terms():
         if k1 == 0 and a == 0 and b == 0:
@@ -144,9 +155,22 @@ def _antiderivative(expr):
     return anti
 
 
-def value_at(expr, point):
+def value_at(expr: sp.Expr, point: sp.Expr | int) -> sp.Expr:
     """``expr`` at s = ``point``; at the ends 0 and 1 the logarithm that diverges there must
-    come with a polynomial that vanishes (0 ln 0 = 0), which is checked."""
+    come with a polynomial that vanishes (0 ln 0 = 0), which is checked.
+
+    Parameters
+    ----------
+    expr : sympy.Expr
+        A function of ``s`` (polynomials times ``ln(s)``, ``ln(1 - s)``).
+    point : sympy.Expr or int
+        The value of ``s``.
+
+    Returns
+    -------
+    sympy.Expr
+        ``expr`` at ``s = point`` (the limit at the ends 0 and 1).
+    """
     if point not in (0, 1):
         return expr.subs(s, point)
     log_term = LOG_S if point == 0 else LOG_1MS
@@ -159,8 +183,21 @@ def value_at(expr, point):
     return sp.cancel(parts.get(sp.S.One, sp.S.Zero)).subs(s, point)
 
 
-def integral_from(expr, lower):
-    r""":math:`\int_{\rm lower}^{s} {\rm expr}\,ds'` (exact, real)."""
+def integral_from(expr: sp.Expr, lower: sp.Expr | int) -> sp.Expr:
+    r""":math:`\int_{\rm lower}^{s} {\rm expr}\,ds'` (exact, real).
+
+    Parameters
+    ----------
+    expr : sympy.Expr
+        The integrand: polynomial + polynomial ln(s) + polynomial ln(1 - s), in ``s``.
+    lower : sympy.Expr or int
+        The lower limit.
+
+    Returns
+    -------
+    sympy.Expr
+        The integral as a function of its upper limit ``s``, expanded.
+    """
     anti = _antiderivative(expr)
     return sp.expand(anti - value_at(anti, lower))
 
@@ -174,13 +211,26 @@ def S_polynomial(p):
     return sp.expand(-sp.integrate(quotient, (t, 0, s)) + sp.integrate(quotient, (t, s, 1)))
 
 
-def _P_moment(weight, g):
+def P_moment(weight: sp.Expr, g: sp.Expr) -> sp.Expr:
     r""":math:`\int_0^1 w(s) P[g](s)\,ds` with :math:`P[g] = 2 g_s - \Delta g(s,0) -
     \Delta g(s,1)`: the integrand of :math:`P` [thesis eq. 4.10-4.11] is
     :math:`\mathrm{sign}(s-s')\,\partial_{s'}\Delta g(s,s')`, so the :math:`s'`-integral is
     :math:`2\Delta g(s,s) - \Delta g(s,0) - \Delta g(s,1)` (as in :mod:`theory.operators`).
     The :math:`\Delta g(s, 1)` term is integrated after :math:`s \to 1 - s`, which turns its
-    :math:`1/(1-s)` into :math:`1/s`."""
+    :math:`1/(1-s)` into :math:`1/s`.
+
+    Parameters
+    ----------
+    weight : sympy.Expr
+        The weight :math:`w(s)`, a polynomial in ``s``.
+    g : sympy.Expr
+        The function :math:`g(s)`, in ``s`` with the logarithms ``ln(s)`` and ``ln(1 - s)``.
+
+    Returns
+    -------
+    sympy.Expr
+        The exact integral (see :func:`unit_integral`).
+    """
     def dg_at(end, w, gg):
         return w * (gg - value_at(gg, end)) / (s - end)
     reflect = {s: 1 - s}
@@ -290,8 +340,19 @@ def deflection_fourth_derivative():
     return sp.expand(fourth.subs(K, sp.solve(mean, K)[0]))
 
 
-def _in_s(expr_of_zeta):
-    """A function of zeta (through ln(1 - 4 zeta^2)) written in s with split logarithms."""
+def in_s(expr_of_zeta: sp.Expr) -> sp.Expr:
+    """A function of zeta (through ln(1 - 4 zeta^2)) written in s with split logarithms.
+
+    Parameters
+    ----------
+    expr_of_zeta : sympy.Expr
+        An expression whose zeta dependence is through ``ln(1 - 4 zeta^2)`` only.
+
+    Returns
+    -------
+    sympy.Expr
+        The expression with ``ln(1 - 4 zeta^2)`` replaced by :data:`L_S`, expanded.
+    """
     return sp.expand(expr_of_zeta.subs(sp.log(1 - 4 * zeta**2), L_S))
 
 
@@ -305,7 +366,7 @@ def _to_zeta(expr_of_s):
 @functools.cache
 def nu():
     r""":math:`\nu(s) = T_0/\cos\theta_0 = \int_0^s T_0'/\cos\theta_0`, :math:`T_0(0) = 0`."""
-    return integral_from(_in_s(tension_gradient() / sp.cos(theta0)), 0)
+    return integral_from(in_s(tension_gradient() / sp.cos(theta0)), 0)
 
 
 @functools.cache
@@ -315,7 +376,7 @@ def h():
     :math:`h''(0) = h'''(0) = 0`) and from the midpoint for :math:`h', h` (the definition of
     :math:`d`: :math:`h(1/2) = h'(1/2) = 0`). The far-end conditions then hold because
     :math:`h''''` has zero mean and is even about 1/2 (checked in the tests)."""
-    h3 = integral_from(_in_s(deflection_fourth_derivative() / sp.sin(theta0)), 0)
+    h3 = integral_from(in_s(deflection_fourth_derivative() / sp.sin(theta0)), 0)
     h2 = integral_from(h3, 0)
     return integral_from(integral_from(h2, HALF), HALF)
 
@@ -440,7 +501,7 @@ def nonlocal_moment():
     :math:`c_0^{-1}\sin\theta\cos\theta\,(S[h_s] + P[h])` at leading order.
     :math:`\int\zeta S[h_s] = \int S[\zeta] h_s` (:math:`S` is symmetric)."""
     h_s = sp.diff(h(), s)
-    return unit_integral(S_polynomial(ZETA_S) * h_s) + _P_moment(ZETA_S, h())
+    return unit_integral(S_polynomial(ZETA_S) * h_s) + P_moment(ZETA_S, h())
 
 
 def _c0_expansion_of_rate():

@@ -52,7 +52,7 @@ from theory.eigen import buckling_thresholds
 
 from .registry import formula
 
-__all__: list[str] = []
+__all__: list[str] = ["DENSITY_POINTS", "TANGENT", "xx"]
 
 # ----------------------------------------------------------------------------------------
 # symbols (shared by derived and printed forms: matched by name)
@@ -149,7 +149,19 @@ def _add(*terms):
 X1 = {("x", 1): sp.Integer(1)}                     # the unit tangent x_s
 
 
-def _xx(i, j):
+def xx(i: int, j: int) -> sp.Symbol:
+    r"""The symbol of the dot product :math:`\boldsymbol x^{(i)}\cdot\boldsymbol x^{(j)}`.
+
+    Parameters
+    ----------
+    i, j : int
+        The orders of the arc-length derivatives (1 is the tangent :math:`\boldsymbol x_s`).
+
+    Returns
+    -------
+    sympy.Symbol
+        The (real) dot-product symbol, the same for ``(i, j)`` and ``(j, i)``.
+    """
     return _dot_symbol(("x", i), ("x", j))
 
 
@@ -158,23 +170,23 @@ def _inextensibility_rules():
     r"""Differentiate :math:`\boldsymbol x_s\cdot\boldsymbol x_s - 1 = 0` four times; the
     k-th derivative is solved for :math:`\boldsymbol x_s\cdot\boldsymbol x^{(k+1)}` after
     substituting the identities already found."""
-    rules = {_xx(1, 1): sp.Integer(1)}
-    condition = _xx(1, 1) - 1
+    rules = {xx(1, 1): sp.Integer(1)}
+    condition = xx(1, 1) - 1
     for order in range(2, 6):
         condition = sp.expand(_d(condition).subs(rules))
-        target = _xx(1, order)
+        target = xx(1, order)
         rules[target] = sp.solve(condition, target)[0]
     return rules
 
 
 @formula("2.11", "inextensibility identities (2.11b-e)",
-         printed=lambda: (sp.Integer(0), -_xx(2, 2), -3 * _xx(2, 3),
-                          -3 * _xx(3, 3) - 4 * _xx(2, 4)))
+         printed=lambda: (sp.Integer(0), -xx(2, 2), -3 * xx(2, 3),
+                          -3 * xx(3, 3) - 4 * xx(2, 4)))
 def inextensibility_identities():
     r"""[thesis eq. 2.11] :math:`\boldsymbol x_s\cdot\boldsymbol x^{(k)}`, k = 2..5, from
     repeated arc-length derivatives of :math:`\boldsymbol x_s\cdot\boldsymbol x_s = 1`."""
     rules = _inextensibility_rules()
-    return tuple(rules[_xx(1, order)] for order in range(2, 6))
+    return tuple(rules[xx(1, order)] for order in range(2, 6))
 
 
 #: names of the carried non-local terms x_s . d/ds K[...] (K is linear)
@@ -207,8 +219,8 @@ def _tension_equation(brownian: bool, nonlocal_: bool):
 
 def _printed_tension_equation(brownian: bool, nonlocal_: bool):
     Ts = T(s)
-    lhs = -2 * (c - 1) * Ts.diff(s, 2) + (c + 1) * _xx(2, 2) * Ts
-    rhs = mu_bar * U_S + (7 * c - 5) * _xx(2, 4) + 6 * (c - 1) * _xx(3, 3)
+    lhs = -2 * (c - 1) * Ts.diff(s, 2) + (c + 1) * xx(2, 2) * Ts
+    rhs = mu_bar * U_S + (7 * c - 5) * xx(2, 4) + 6 * (c - 1) * xx(3, 3)
     if brownian:
         rhs += (-2 * (c - 1) * G_NOISE * _dot_symbol(("xi", 1), ("x", 1))
                 - (c - 3) * G_NOISE * _dot_symbol(("xi", 0), ("x", 2)))
@@ -241,8 +253,9 @@ def local_tension_equation():
 # use a symbolic tangent (t1, t2, t3).
 _u, _v = sp.symbols("u v", real=True)
 _UNIT = sp.Matrix([2 * _u, 2 * _v, 1 - _u**2 - _v**2]) / (1 + _u**2 + _v**2)
-_TANGENT = sp.Matrix(sp.symbols("t1:4", real=True))
-_TT = _TANGENT * _TANGENT.T
+#: The symbolic tangent (t1, t2, t3) of the printed mobility matrices.
+TANGENT = sp.Matrix(sp.symbols("t1:4", real=True))
+_TT = TANGENT * TANGENT.T
 _MOBILITY_SAMPLES = [{"c": C_SAMPLE, "t1": "2/7", "t2": "3/7", "t3": "6/7"},
                      {"c": "7/2", "t1": "1/3", "t2": "-2/3", "t3": "2/3"}]
 
@@ -902,13 +915,13 @@ def _centerline_drift():
     :math:`\boldsymbol x_s\cdot\boldsymbol x_{ss} = 0` only."""
     Ts = T(s)
     force = {("x", 1): -Ts.diff(s), ("x", 2): -Ts, ("x", 4): sp.Integer(1)}
-    rules = {_xx(1, 1): 1, _xx(1, 2): 0}
+    rules = {xx(1, 1): 1, xx(1, 2): 0}
     vec = _add((-lambda1, force), (-lambda2 * _dot(X1, force).subs(rules), X1))
     return tuple(sp.expand(vec.get(("x", i), 0)) for i in (1, 2, 4))
 
 
 @formula("2.44", "centerline equation: coefficients of x_s, x_ss, x_ssss",
-         printed=lambda: ((lambda1 + lambda2) * T(s).diff(s) - lambda2 * _xx(1, 4),
+         printed=lambda: ((lambda1 + lambda2) * T(s).diff(s) - lambda2 * xx(1, 4),
                           lambda1 * T(s), -lambda1))
 def centerline_equation():
     r"""[thesis eq. 2.44] The deterministic part of 2.6 without the flow term."""
@@ -921,7 +934,7 @@ def _compressional_tension():
     :math:`\boldsymbol u_0 = (-s, 0)`: :math:`0 = -\bar\mu s + (\lambda_1 + \lambda_2)T_s`,
     :math:`T(-1/2) = 0`; :math:`T(1/2) = 0` is checked."""
     Ts = T(s)
-    along = _centerline_drift()[0].subs(_xx(1, 4), 0)          # x_ssss = 0
+    along = _centerline_drift()[0].subs(xx(1, 4), 0)          # x_ssss = 0
     solution = sp.dsolve(sp.Eq(-mu_bar * s + along, 0), Ts, ics={Ts.subs(s, -HALF): 0}).rhs
     if sp.simplify(solution.subs(s, HALF)) != 0:
         raise ArithmeticError("T(1/2) != 0")
@@ -956,7 +969,7 @@ def monge_equation():
     leading order in :math:`h_s` gives the amplitude."""
     tangent, second, fourth = _centerline_drift()
     Ts = _compressional_tension()
-    to_monge = [(T(s).diff(s), Ts.diff(s)), (T(s), Ts), (_xx(1, 4), hf.diff(s) * hf.diff(s, 4))]
+    to_monge = [(T(s).diff(s), Ts.diff(s)), (T(s), Ts), (xx(1, 4), hf.diff(s) * hf.diff(s, 4))]
     drift = (mu_bar * hf + tangent.subs(to_monge) * hf.diff(s)
              + second.subs(to_monge) * hf.diff(s, 2) + fourth * hf.diff(s, 4))
     # noise: unit tangent (1, h_s)/sqrt(1 + h_s^2); covariance (2L/l_p) Lam Lam^-1 Lam^T
@@ -1124,9 +1137,10 @@ def _normalization_value(sample):
         return sp.Float(str(value), 45)
 
 
-_DENSITY_POINTS = [{"a": "0.8", "m": "1/2", "gamma": "2.2", "omega": "1.3", "sigma": "2.04"},
+#: Parameter points at which the stationary density (2.50) is checked.
+DENSITY_POINTS = [{"a": "0.8", "m": "1/2", "gamma": "2.2", "omega": "1.3", "sigma": "2.04"},
                    {"a": "0.3", "m": "-0.7", "gamma": "3.5", "omega": 5, "sigma": "1/4"}]
-_DENSITY_SAMPLES = [{**p, "N": _normalization_value(p)} for p in _DENSITY_POINTS]
+_DENSITY_SAMPLES = [{**p, "N": _normalization_value(p)} for p in DENSITY_POINTS]
 
 
 @cache

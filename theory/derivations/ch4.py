@@ -40,6 +40,7 @@ from __future__ import annotations
 
 import functools
 import math
+from collections.abc import Callable, Sequence
 
 import sympy as sp
 
@@ -72,7 +73,18 @@ A_PRINTED = {"uniform-material": 3 * (c - sp.Rational(7, 2)) / 80,
 
 
 def epsilon_of(c_value: float) -> float:
-    """The aspect ratio of a sample's c = ln(1/epsilon^2), for the implementations."""
+    """The aspect ratio of a sample's c = ln(1/epsilon^2), for the implementations.
+
+    Parameters
+    ----------
+    c_value : float
+        c = ln(1/epsilon^2).
+
+    Returns
+    -------
+    float
+        epsilon = exp(-c/2).
+    """
     return math.exp(-c_value / 2)
 
 
@@ -88,22 +100,60 @@ def _sample(**values):
 # ----------------------------------------------------------------------------------------
 # exact S and P on polynomials [thesis eq. 4.10-4.11]
 # ----------------------------------------------------------------------------------------
-def poly_integral(expr, var, lower, upper):
-    """Definite integral of a polynomial in ``var`` (other symbols are coefficients)."""
+def poly_integral(expr: sp.Expr, var: sp.Symbol, lower: sp.Expr | int,
+                  upper: sp.Expr | int) -> sp.Expr:
+    """Definite integral of a polynomial in ``var`` (other symbols are coefficients).
+
+    Parameters
+    ----------
+    expr : sympy.Expr
+        A polynomial in ``var``.
+    var : sympy.Symbol
+        The integration variable.
+    lower, upper : sympy.Expr or int
+        The limits (may contain other symbols).
+
+    Returns
+    -------
+    sympy.Expr
+        The integral from ``lower`` to ``upper``.
+    """
     anti = sp.Poly(sp.expand(expr), var).integrate().as_expr()
     return anti.subs(var, upper) - anti.subs(var, lower)
 
 
-def exact_quotient(numerator, divisor):
-    """numerator / divisor as a polynomial in s'; the division must leave no remainder."""
+def exact_quotient(numerator: sp.Expr, divisor: sp.Expr) -> sp.Expr:
+    """numerator / divisor as a polynomial in s'; the division must leave no remainder.
+
+    Parameters
+    ----------
+    numerator, divisor : sympy.Expr
+        Polynomials in ``s_prime``; ``ArithmeticError`` if the division is not exact.
+
+    Returns
+    -------
+    sympy.Expr
+        The quotient, a polynomial in ``s_prime``.
+    """
     q, r = sp.div(sp.expand(numerator), divisor, s_prime)
     if sp.expand(r) != 0:
         raise ArithmeticError("the division is not exact")
     return q
 
 
-def divided_difference(g):
-    r""":math:`\Delta g(s, s') = (g(s') - g(s))/(s' - s)`, a polynomial in :math:`s, s'`."""
+def divided_difference(g: sp.Expr) -> sp.Expr:
+    r""":math:`\Delta g(s, s') = (g(s') - g(s))/(s' - s)`, a polynomial in :math:`s, s'`.
+
+    Parameters
+    ----------
+    g : sympy.Expr
+        A polynomial in ``s``.
+
+    Returns
+    -------
+    sympy.Expr
+        :math:`\Delta g`, a polynomial in ``s`` and ``s_prime``.
+    """
     return exact_quotient(g.subs(s, s_prime) - g, s_prime - s)
 
 
@@ -125,37 +175,115 @@ def _P_monomial(n):
     return sp.expand(poly_integral(q, s_prime, 0, s) - poly_integral(q, s_prime, s, 1))
 
 
-def apply_linear(monomial_image, g):
-    """A linear operator on a polynomial g(s) (other symbols are coefficients), term by term."""
+def apply_linear(monomial_image: Callable[[int], sp.Expr], g: sp.Expr) -> sp.Expr:
+    """A linear operator on a polynomial g(s) (other symbols are coefficients), term by term.
+
+    Parameters
+    ----------
+    monomial_image : callable
+        The operator's image of :math:`s^n`, as a function of ``n``.
+    g : sympy.Expr
+        A polynomial in ``s``.
+
+    Returns
+    -------
+    sympy.Expr
+        The operator applied to ``g``, expanded.
+    """
     poly = sp.Poly(sp.expand(g), s)
     return sp.expand(sum(coeff * monomial_image(n) for (n,), coeff in poly.terms()))
 
 
-def S_op(g):
+def S_op(g: sp.Expr) -> sp.Expr:
     r""":math:`S[g](s) = \int_0^1 (g(s') - g(s))/|s' - s|\,ds'` for a polynomial :math:`g(s)`
-    [thesis eq. 4.10], exactly."""
+    [thesis eq. 4.10], exactly.
+
+    Parameters
+    ----------
+    g : sympy.Expr
+        A polynomial in ``s`` (other symbols are coefficients).
+
+    Returns
+    -------
+    sympy.Expr
+        :math:`S[g](s)`, expanded.
+    """
     return apply_linear(_S_monomial, g)
 
 
-def P_op(g):
+def P_op(g: sp.Expr) -> sp.Expr:
     r""":math:`P[g](s) = \int_0^1 (\Delta g(s, s') - g_s(s'))/|s' - s|\,ds'` for a polynomial
     :math:`g(s)`, :math:`\Delta g(s, s') = (g(s) - g(s'))/(s - s')` [thesis eq. 4.10-4.11],
-    exactly."""
+    exactly.
+
+    Parameters
+    ----------
+    g : sympy.Expr
+        A polynomial in ``s`` (other symbols are coefficients).
+
+    Returns
+    -------
+    sympy.Expr
+        :math:`P[g](s)`, expanded.
+    """
     return apply_linear(_P_monomial, g)
 
 
-def generic_polynomial(name, degree):
-    """A polynomial in s of the given degree with symbolic coefficients name0, name1, ..."""
+def generic_polynomial(name: str, degree: int) -> tuple[sp.Expr, tuple[sp.Symbol, ...]]:
+    """A polynomial in s of the given degree with symbolic coefficients name0, name1, ...
+
+    Parameters
+    ----------
+    name : str
+        Prefix of the coefficient symbols.
+    degree : int
+        Degree of the polynomial.
+
+    Returns
+    -------
+    polynomial : sympy.Expr
+        sum_i a_i s^i.
+    coefficients : tuple of sympy.Symbol
+        The coefficients a_0, ..., a_degree (named name0, name1, ...).
+    """
     coeffs = sp.symbols(f"{name}0:{degree + 1}")
     return sum(a * s**i for i, a in enumerate(coeffs)), coeffs
 
 
-def integral01(expr):
+def integral01(expr: sp.Expr) -> sp.Expr:
+    r""":math:`\int_0^1 {\rm expr}\,ds` of a polynomial in ``s``.
+
+    Parameters
+    ----------
+    expr : sympy.Expr
+        A polynomial in ``s`` (other symbols are coefficients).
+
+    Returns
+    -------
+    sympy.Expr
+        The integral over :math:`0 \le s \le 1`.
+    """
     return poly_integral(expr, s, 0, 1)
 
 
-def solve_identity(residual, constraints, unknowns):
-    """Solve 'residual(s) = 0 for every s' (its coefficients in s) plus the constraints."""
+def solve_identity(residual: sp.Expr, constraints: Sequence[sp.Expr],
+                   unknowns: Sequence[sp.Symbol]) -> dict[sp.Symbol, sp.Expr]:
+    """Solve 'residual(s) = 0 for every s' (its coefficients in s) plus the constraints.
+
+    Parameters
+    ----------
+    residual : sympy.Expr
+        A polynomial in ``s`` that must vanish identically.
+    constraints : sequence of sympy.Expr
+        Further expressions that must vanish.
+    unknowns : sequence of sympy.Symbol
+        The symbols solved for; ``ArithmeticError`` unless the solution is unique.
+
+    Returns
+    -------
+    dict
+        The solution, ``{unknown: value}``.
+    """
     equations = sp.Poly(sp.expand(residual), s).all_coeffs() + list(constraints)
     solutions = sp.solve(equations, unknowns, dict=True)
     if len(solutions) != 1:
@@ -206,8 +334,19 @@ def weight_density():
     return sp.expand(-area / integral01(area))
 
 
-def stiffness_of(stiffness):
-    """B(s): r^4 for a uniform material, 1 for the thesis's simulations [thesis 4.2.2]."""
+def stiffness_of(stiffness: str) -> sp.Expr:
+    """B(s): r^4 for a uniform material, 1 for the thesis's simulations [thesis 4.2.2].
+
+    Parameters
+    ----------
+    stiffness : str
+        ``"uniform-material"`` (:math:`B = r^4`) or ``"constant"`` (:math:`B = 1`).
+
+    Returns
+    -------
+    sympy.Expr
+        The stiffness :math:`B(s)` of the spheroid.
+    """
     return sp.expand(R_SPHEROID**4) if stiffness == "uniform-material" else sp.Integer(1)
 
 
@@ -275,10 +414,25 @@ def straight_filament_projections():
     return sp.Matrix(_straight_filament_velocity(_T_GEN, _M_GEN, _FG_GEN))
 
 
-def solve_tangential(total, degree=4):
+def solve_tangential(total: sp.Expr, degree: int = 4) -> tuple[sp.Expr, sp.Expr]:
     r"""Solve :math:`U = 2(c-1) g + 2 S[g]` (U constant) with :math:`\int_0^1 g = ` total
     for :math:`U` and a polynomial :math:`g` (Legendre modes: :math:`(c - 1 + \lambda_n)
-    g_n = 0` for :math:`n \ge 1`)."""
+    g_n = 0` for :math:`n \ge 1`).
+
+    Parameters
+    ----------
+    total : sympy.Expr
+        The prescribed :math:`\int_0^1 g\,ds`.
+    degree : int
+        Degree of the trial polynomial :math:`g`.
+
+    Returns
+    -------
+    U : sympy.Expr
+        The constant :math:`U`.
+    g : sympy.Expr
+        The polynomial :math:`g(s)`.
+    """
     g, coeffs = generic_polynomial("g", degree)
     U = sp.Symbol("U")
     sol = solve_identity(U - 2 * (c - 1) * g - 2 * S_op(g), [integral01(g) - total],
@@ -400,9 +554,20 @@ def shape_constant():
     return _shape("constant")
 
 
-def shape_integrals_of(h):
+def shape_integrals_of(h: sp.Expr) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     r""":math:`(I_1, I_2, I_3)` of a polynomial shape by their definitions
-    [thesis eq. 4.33-4.35]."""
+    [thesis eq. 4.33-4.35].
+
+    Parameters
+    ----------
+    h : sympy.Expr
+        The shape, a polynomial in ``s``.
+
+    Returns
+    -------
+    tuple of sympy.Expr
+        :math:`(I_1, I_2, I_3)`.
+    """
     return (integral01((1 - 6 * s + 6 * s**2) * h),
             integral01((s - HALF) * sp.diff(h, s)),
             integral01((s - HALF) * P_op(h)))

@@ -51,7 +51,9 @@ Errata found (the implementations in :mod:`theory.suspension` follow the derivat
 from __future__ import annotations
 
 import itertools
+from collections.abc import Mapping, Sequence
 from functools import cache
+from typing import Any
 
 import numpy as np
 import sympy as sp
@@ -98,35 +100,91 @@ I3 = sp.eye(3)
 projector = I3 - p_vec * p_vec.T                    # I - pp
 
 
-def grad_p(f):
+def grad_p(f: sp.Expr) -> sp.Matrix:
     r"""Orientational gradient (5.9), :math:`\hat\theta\partial_\theta f
-    + \hat\varphi\,\partial_\varphi f/\sin\theta`, as a Cartesian column."""
+    + \hat\varphi\,\partial_\varphi f/\sin\theta`, as a Cartesian column.
+
+    Parameters
+    ----------
+    f : sympy.Expr
+        A function of ``theta`` and ``phi``.
+
+    Returns
+    -------
+    sympy.Matrix
+        The gradient, a 3x1 Cartesian column.
+    """
     return theta_hat * sp.diff(f, theta) + phi_hat * sp.diff(f, phi) / sp.sin(theta)
 
 
-def div_p(w):
+def div_p(w: sp.Matrix) -> sp.Expr:
     r"""Orientational divergence of a Cartesian field :math:`\boldsymbol w(\theta,\varphi)`:
     the operator (5.9) dotted into it, :math:`\hat\theta\cdot\partial_\theta\boldsymbol w
     + \hat\varphi\cdot\partial_\varphi\boldsymbol w/\sin\theta`. The derivatives of the
-    basis vectors make the normal part count: ``div_p(p_vec) == 2``."""
+    basis vectors make the normal part count: ``div_p(p_vec) == 2``.
+
+    Parameters
+    ----------
+    w : sympy.Matrix
+        A 3x1 Cartesian field, function of ``theta`` and ``phi``.
+
+    Returns
+    -------
+    sympy.Expr
+        The orientational divergence.
+    """
     return (theta_hat.dot(w.diff(theta)) + phi_hat.dot(w.diff(phi)) / sp.sin(theta))
 
 
-def horizontal_wave():
-    """p.k for the horizontal wave k = k x_hat used from (5.25) on."""
+def horizontal_wave() -> sp.Expr:
+    """p.k for the horizontal wave k = k x_hat used from (5.25) on.
+
+    Returns
+    -------
+    sympy.Expr
+        k sin(theta) cos(phi).
+    """
     return k * p_vec.dot(x_hat)
 
 
 # Distributions concentrated at theta = pi/2: sum of h_n(theta, phi) DiracDelta^(n).
-def delta_theta(n=0):
+def delta_theta(n: int = 0) -> sp.Expr:
+    r""":math:`\delta^{(n)}(\theta - \pi/2)`, the n-th derivative of the delta function at
+    the equator.
+
+    Parameters
+    ----------
+    n : int
+        Order of the derivative.
+
+    Returns
+    -------
+    sympy.Expr
+        ``DiracDelta(theta - pi/2, n)``.
+    """
     return sp.DiracDelta(theta - HALF_PI, n) if n else sp.DiracDelta(theta - HALF_PI)
 
 
-def reduce_delta(expr, orders=3):
+def reduce_delta(expr: sp.Expr, orders: int = 3) -> tuple[sp.Expr, ...]:
     r"""Canonical coefficients :math:`(c_0, c_1, \ldots)` of ``expr`` :math:`=\sum_n
     h_n(\theta)\delta^{(n)}(\theta - \pi/2)` as :math:`\sum_m c_m\delta^{(m)}`, by the
     rule of (5.68)-(5.69), :math:`h\delta^{(n)} = \sum_j (-1)^j\binom nj
-    h^{(j)}(\pi/2)\,\delta^{(n-j)}` (pair both sides with a test function)."""
+    h^{(j)}(\pi/2)\,\delta^{(n-j)}` (pair both sides with a test function).
+
+    Parameters
+    ----------
+    expr : sympy.Expr
+        A sum of functions of theta times ``delta_theta(n)``, ``n < orders``;
+        ``ValueError`` if anything else is left.
+    orders : int
+        Number of delta orders kept.
+
+    Returns
+    -------
+    tuple of sympy.Expr
+        The coefficients :math:`(c_0, \ldots, c_{\rm orders - 1})`, functions of phi
+        (see :func:`reduce_trig`).
+    """
     expr = sp.expand(expr)
     parts = sp.collect(expr, [delta_theta(n) for n in range(orders)], evaluate=False)
     coefficients = [sp.Integer(0)] * orders
@@ -141,9 +199,22 @@ def reduce_delta(expr, orders=3):
     return tuple(reduce_trig(c) for c in coefficients)
 
 
-def reduce_trig(expr, angles=(phi, alpha)):
+def reduce_trig(expr: sp.Expr, angles: Sequence[sp.Symbol] = (phi, alpha)) -> sp.Expr:
     """``expr`` expanded with sin(x)^2 replaced by 1 - cos(x)^2 for each angle x (a
-    canonical form for polynomials in sin x, cos x)."""
+    canonical form for polynomials in sin x, cos x).
+
+    Parameters
+    ----------
+    expr : sympy.Expr
+        A polynomial in the sines and cosines of ``angles``.
+    angles : sequence of sympy.Symbol
+        The angles reduced.
+
+    Returns
+    -------
+    sympy.Expr
+        ``expr`` with at most the first power of each sine.
+    """
     expr = sp.expand(expr)
     for x in angles:
         s_, c_ = sp.sin(x), sp.cos(x)
@@ -152,9 +223,22 @@ def reduce_trig(expr, angles=(phi, alpha)):
     return expr
 
 
-def integrate_theta_delta(h, coefficients):
+def integrate_theta_delta(h: sp.Expr, coefficients: Sequence[sp.Expr]) -> sp.Expr:
     r""":math:`\int_0^\pi h(\theta)\sum_n c_n\delta^{(n)}(\theta-\pi/2)\,d\theta
-    = \sum_n (-1)^n c_n h^{(n)}(\pi/2)`."""
+    = \sum_n (-1)^n c_n h^{(n)}(\pi/2)`.
+
+    Parameters
+    ----------
+    h : sympy.Expr
+        A function of ``theta``.
+    coefficients : sequence of sympy.Expr
+        The canonical coefficients :math:`c_n` (as from :func:`reduce_delta`).
+
+    Returns
+    -------
+    sympy.Expr
+        The integral over theta.
+    """
     return sum((-1) ** n * c * sp.diff(h, theta, n).subs(theta, HALF_PI)
                for n, c in enumerate(coefficients))
 
@@ -176,8 +260,19 @@ def _azimuthal_mean_of_monomial(a, b):
     return sp.nsimplify(product.coeff(z, a + b))
 
 
-def azimuthal_mean(expr):
-    """Average over phi of ``expr`` (polynomial in cos(phi), sin(phi)); theta stays."""
+def azimuthal_mean(expr: sp.Expr) -> sp.Expr:
+    """Average over phi of ``expr`` (polynomial in cos(phi), sin(phi)); theta stays.
+
+    Parameters
+    ----------
+    expr : sympy.Expr
+        A polynomial in cos(phi), sin(phi) (coefficients may depend on theta).
+
+    Returns
+    -------
+    sympy.Expr
+        The mean over :math:`0 \\le \\varphi < 2\\pi`, expanded.
+    """
     poly = sp.Poly(sp.expand(sp.expand(expr).xreplace(_TO_POLYNOMIAL)), _C, _SP)
     return sp.expand(sum(c * _azimuthal_mean_of_monomial(a, b) for (a, b), c in poly.terms()))
 
@@ -205,9 +300,20 @@ def moment_ratio(j):
     return sp.expand(((2 * j - 1) * moment_ratio(j - 1) - 2 * E_eta) / (4 * eta))
 
 
-def closed_form(expr):
+def closed_form(expr: sp.Expr | tuple) -> sp.Expr | tuple:
     r"""``expr`` (or a tuple of them) with :math:`E = e^{-2\eta}/Z` written out (Z from
-    :func:`gaussian_moment`)."""
+    :func:`gaussian_moment`).
+
+    Parameters
+    ----------
+    expr : sympy.Expr or tuple
+        An average in terms of :data:`E_eta`, or a tuple of them.
+
+    Returns
+    -------
+    sympy.Expr or tuple
+        The same with :data:`E_eta` replaced by :math:`e^{-2\eta}/Z(\eta)`.
+    """
     if isinstance(expr, tuple):
         return tuple(closed_form(e) for e in expr)
     return expr.subs(E_eta, sp.exp(-2 * eta) / gaussian_moment(0))
@@ -232,53 +338,140 @@ def _polar_integral(expr, moment):
     return total
 
 
-def sphere_integral(expr):
+def sphere_integral(expr: sp.Expr) -> sp.Expr:
     r""":math:`\int_\Omega \mathrm{expr}\,d\boldsymbol p` (``expr`` polynomial in the
-    components of :math:`\boldsymbol p`, in theta and phi)."""
+    components of :math:`\boldsymbol p`, in theta and phi).
+
+    Parameters
+    ----------
+    expr : sympy.Expr
+        A polynomial in the components of :math:`\boldsymbol p`.
+
+    Returns
+    -------
+    sympy.Expr
+        The integral over the unit sphere, exact.
+    """
     return 2 * sp.pi * _polar_integral(azimuthal_mean(expr), _flat_moment)
 
 
-def base_state_average(expr):
+def base_state_average(expr: sp.Expr) -> sp.Expr:
     r""":math:`\int_\Omega\Psi_0\,\mathrm{expr}\,d\boldsymbol p` with the base state (5.19),
     :math:`\Psi_0 = e^{-2\eta u^2}/2\pi Z`: the azimuthal mean averaged over u with weight
-    :math:`e^{-2\eta u^2}/Z`, in terms of :data:`E_eta` (see :func:`closed_form`)."""
+    :math:`e^{-2\eta u^2}/Z`, in terms of :data:`E_eta` (see :func:`closed_form`).
+
+    Parameters
+    ----------
+    expr : sympy.Expr
+        A polynomial in the components of :math:`\boldsymbol p`.
+
+    Returns
+    -------
+    sympy.Expr
+        The average, :math:`a + bE` with a, b rational in eta.
+    """
     total = _polar_integral(azimuthal_mean(expr), moment_ratio)
     return sp.collect(sp.expand(total), E_eta)
 
 
-def eta_average(f_of_u, isotropic=False):
+def eta_average(f_of_u: sp.Expr, isotropic: bool = False) -> sp.Expr:
     r"""The thesis's ratio :math:`\int_{-1}^1 e^{-2\eta u^2}f(u)\,du / \int_{-1}^1
-    e^{-2\eta u^2}du` (5.42) of a polynomial ``f_of_u``; ``isotropic``: at eta = 0."""
+    e^{-2\eta u^2}du` (5.42) of a polynomial ``f_of_u``; ``isotropic``: at eta = 0.
+
+    Parameters
+    ----------
+    f_of_u : sympy.Expr
+        A polynomial in ``u`` (coefficients may depend on eta).
+    isotropic : bool
+        Whether the weight is that of eta = 0 (uniform).
+
+    Returns
+    -------
+    sympy.Expr
+        The ratio, in terms of :data:`E_eta` (a rational number when ``isotropic``).
+    """
     expr = sp.expand(f_of_u).subs(u, _U)
     if isotropic:
         return _polar_integral(expr, _flat_moment) / _flat_moment(0)
     return sp.collect(sp.expand(_polar_integral(expr, moment_ratio)), E_eta)
 
 
-def on_sphere_zero(expr):
+def on_sphere_zero(expr: sp.Expr) -> bool:
     """True if ``expr`` (polynomial in cos/sin of theta and phi) vanishes identically:
-    reduce it modulo sin^2 + cos^2 = 1 for both angles."""
+    reduce it modulo sin^2 + cos^2 = 1 for both angles.
+
+    Parameters
+    ----------
+    expr : sympy.Expr
+        A polynomial in cos/sin of theta and phi.
+
+    Returns
+    -------
+    bool
+        Whether ``expr`` is identically zero on the sphere.
+    """
     e = sp.expand(sp.expand(expr).xreplace(_TO_POLYNOMIAL))
     for s_, c_ in ((_S, _U), (_SP, _C)):
         e = sp.rem(sp.Poly(e, s_), sp.Poly(s_**2 + c_**2 - 1, s_)).as_expr()
     return sp.expand(e) == 0
 
 
-def large_eta_limit(expr, power=0):
+def large_eta_limit(expr: sp.Expr, power: int = 0) -> sp.Expr:
     r""":math:`\lim_{\eta\to\infty}\eta^{-power}\,\mathrm{expr}` for an average in terms of
     :data:`E_eta`: :math:`E = e^{-2\eta}/Z \sim \sqrt{2\eta/\pi}\,e^{-2\eta}` vanishes
-    faster than any power of eta, so it is dropped before the (algebraic) limit."""
+    faster than any power of eta, so it is dropped before the (algebraic) limit.
+
+    Parameters
+    ----------
+    expr : sympy.Expr
+        An average in terms of :data:`E_eta` and eta.
+    power : int
+        The power of eta divided out.
+
+    Returns
+    -------
+    sympy.Expr
+        The limit (possibly infinite).
+    """
     return sp.limit(sp.cancel(expr.subs(E_eta, 0) / eta**power), eta, sp.oo)
 
 
-def truncate(expr, var, order):
-    """Terms of ``expr`` (a Laurent polynomial in ``var``) up to ``var**order``."""
+def truncate(expr: sp.Expr, var: sp.Symbol, order: int) -> sp.Expr:
+    """Terms of ``expr`` (a Laurent polynomial in ``var``) up to ``var**order``.
+
+    Parameters
+    ----------
+    expr : sympy.Expr
+        A Laurent polynomial in ``var`` (powers from ``var**-3``).
+    var : sympy.Symbol
+        The expansion variable.
+    order : int
+        The highest power kept.
+
+    Returns
+    -------
+    sympy.Expr
+        The terms of ``var**-3`` to ``var**order``.
+    """
     expr = sp.expand(expr)
     return sum(expr.coeff(var, j) * var**j for j in range(-3, order + 1))
 
 
-def kernel_series(order):
-    r"""Geometric series of :math:`1/(\omega_0 + \lambda_2 X)` in X to :math:`X^{order}`."""
+def kernel_series(order: int) -> tuple[sp.Expr, sp.Symbol]:
+    r"""Geometric series of :math:`1/(\omega_0 + \lambda_2 X)` in X to :math:`X^{order}`.
+
+    Parameters
+    ----------
+    order : int
+        The highest power of X kept.
+
+    Returns
+    -------
+    series : sympy.Expr
+        The truncated series.
+    X : sympy.Symbol
+        Its variable.
+    """
     X = sp.Symbol("X")
     return sp.series(1 / (omega0 + lambda2 * X), X, 0, order + 1).removeO(), X
 
@@ -310,8 +503,25 @@ def printed_function(name):
 # ----------------------------------------------------------------------------------------
 # sample points
 # ----------------------------------------------------------------------------------------
-def material(epsilon="1/100", N_value=1, **extra):
-    """Exact geometric constants (5.1-5.2, 5.12) and the scales (5.30, 5.34) for a sample."""
+def material(epsilon: str | float | sp.Expr = "1/100", N_value: str | float | sp.Expr = 1,
+             **extra: str | float | sp.Expr) -> dict[str, sp.Expr]:
+    """Exact geometric constants (5.1-5.2, 5.12) and the scales (5.30, 5.34) for a sample.
+
+    Parameters
+    ----------
+    epsilon : str, float or sympy.Expr
+        The aspect ratio (read exactly, ``nsimplify``).
+    N_value : str, float or sympy.Expr
+        The effective volume fraction :math:`\\mathcal N`.
+    **extra : str, float or sympy.Expr
+        Further sample values, by symbol name.
+
+    Returns
+    -------
+    dict
+        ``{symbol name: exact value}``: epsilon, N, lambda1-3, A, omega_m, k_m and
+        ``extra``.
+    """
     epsilon = sp.nsimplify(epsilon)
     c = sp.log(1 / epsilon**2)
     lam2 = c - 3
@@ -330,11 +540,35 @@ OMEGA_SAMPLES = [{"eta": "7/10", "k": "1/3", "omega0": sp.I * sp.Rational(5, 4),
                   "lambda1": "11", "lambda2": "7", "lambda3": "96"}]
 
 
-def omega_m_of(p):
+def omega_m_of(p: Mapping[str, Any]) -> float:
+    """The growth-rate scale omega_m of (5.34) at a sample, from the implementation.
+
+    Parameters
+    ----------
+    p : mapping
+        A sample with ``"epsilon"`` and ``"N"``.
+
+    Returns
+    -------
+    float
+        omega_m (:func:`theory.suspension.isotropic_scales`).
+    """
     return susp.isotropic_scales(p["epsilon"], p["N"])[0]
 
 
-def k_m_of(p):
+def k_m_of(p: Mapping[str, Any]) -> float:
+    """The wavenumber scale k_m of (5.30) at a sample, from the implementation.
+
+    Parameters
+    ----------
+    p : mapping
+        A sample with ``"epsilon"`` and ``"N"``.
+
+    Returns
+    -------
+    float
+        k_m (:func:`theory.suspension.isotropic_scales`).
+    """
     return susp.isotropic_scales(p["epsilon"], p["N"])[1]
 
 
@@ -523,8 +757,16 @@ def disturbance_rotation():
     return _jeffery_rotation(sp.Matrix(sp.symbols("p1:4")), k_vec, disturbance_velocity())
 
 
-def oblique_wave():
-    """k = k (sin alpha, 0, cos alpha) and F_G = -F_G z_hat."""
+def oblique_wave() -> tuple[sp.Matrix, sp.Matrix]:
+    """k = k (sin alpha, 0, cos alpha) and F_G = -F_G z_hat.
+
+    Returns
+    -------
+    k_vec : sympy.Matrix
+        The wave vector, a 3x1 column.
+    force : sympy.Matrix
+        The gravitational force, a 3x1 column.
+    """
     return k * sp.Matrix([sp.sin(alpha), 0, sp.cos(alpha)]), -F_G * z_hat
 
 
@@ -549,8 +791,24 @@ def rotation_divergence():
 Psi0_fn = sp.Function("Psi0")
 
 
-def F_printed_526(Psi, k_vec=None, b=None):
-    r"""The bracket of (5.26) (or, with ``b`` = (I - kk).z, of 5.24) times N / k^2."""
+def F_printed_526(Psi: sp.Expr, k_vec: sp.Matrix | None = None,
+                  b: sp.Matrix | None = None) -> sp.Expr:
+    r"""The bracket of (5.26) (or, with ``b`` = (I - kk).z, of 5.24) times N / k^2.
+
+    Parameters
+    ----------
+    Psi : sympy.Expr
+        The base state, a function of theta (and phi).
+    k_vec : sympy.Matrix, optional
+        The wave vector; the horizontal ``k x_hat`` when None.
+    b : sympy.Matrix, optional
+        The vector dotted into; ``z_hat`` when None.
+
+    Returns
+    -------
+    sympy.Expr
+        F as printed in (5.26).
+    """
     k_vec = k * x_hat if k_vec is None else k_vec
     b = z_hat if b is None else b
     pk = p_vec.dot(k_vec)
@@ -735,8 +993,21 @@ def aligned_dispersion_theta():
     return sp.simplify(sp.integrate(sp.expand(integrand), (theta, 0, sp.pi)))
 
 
-def growing_root(roots, subs):
-    """The root with the largest imaginary part at a generic parameter point ``subs``."""
+def growing_root(roots: Sequence[sp.Expr], subs: Mapping[sp.Symbol, Any]) -> sp.Expr:
+    """The root with the largest imaginary part at a generic parameter point ``subs``.
+
+    Parameters
+    ----------
+    roots : sequence of sympy.Expr
+        Candidate roots (complex frequencies).
+    subs : mapping
+        ``{symbol: value}`` making every root a number.
+
+    Returns
+    -------
+    sympy.Expr
+        The growing root (symbolic).
+    """
     return max(roots, key=lambda x: complex(x.subs(subs)).imag)
 
 
@@ -865,13 +1136,26 @@ def divergence_theorem_on_fields():
 # ========================================================================================
 # 5.3.3  the general anisotropic base state
 # ========================================================================================
-def by_parts(V, g):
+def by_parts(V: sp.Matrix, g: sp.Expr) -> sp.Expr:
     r""":math:`\int_\Omega g\,\nabla_p\cdot(\Psi_0\boldsymbol V)\,d\boldsymbol p` for the base
     state by (5.39): :math:`\nabla_p\cdot(g\Psi_0\boldsymbol V) = g\nabla_p\cdot(\Psi_0
     \boldsymbol V) + \Psi_0\boldsymbol V\cdot\nabla_pg` integrates to
     :math:`2\int\Psi_0 g\,\boldsymbol p\cdot\boldsymbol V`, hence
     :math:`2\langle g\,\boldsymbol p\cdot\boldsymbol V\rangle
-    - \langle\boldsymbol V\cdot\nabla_pg\rangle` (both as base-state averages)."""
+    - \langle\boldsymbol V\cdot\nabla_pg\rangle` (both as base-state averages).
+
+    Parameters
+    ----------
+    V : sympy.Matrix
+        A 3x1 Cartesian field on the sphere.
+    g : sympy.Expr
+        A polynomial in the components of :math:`\boldsymbol p`.
+
+    Returns
+    -------
+    sympy.Expr
+        The integral, in terms of :data:`E_eta`.
+    """
     normal = p_vec.dot(V)
     boundary = 0 if on_sphere_zero(normal) else 2 * base_state_average(g * normal)
     return boundary - base_state_average(V.dot(grad_p(g)))
@@ -908,8 +1192,19 @@ def long_wave_relation():
     return closed_form(long_wave_relation_derived())
 
 
-def long_wave_coefficients_of(relation):
-    """(r0, r2) of relation = r0 + r2 lambda2^2 k^2 / omega0^2."""
+def long_wave_coefficients_of(relation: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
+    """(r0, r2) of relation = r0 + r2 lambda2^2 k^2 / omega0^2.
+
+    Parameters
+    ----------
+    relation : sympy.Expr
+        The long-wave relation, expanded in k.
+
+    Returns
+    -------
+    tuple of sympy.Expr
+        (r0, r2), free of omega0 and k.
+    """
     r0 = relation.coeff(k, 0)
     r2 = sp.expand(relation.coeff(k, 2) * omega0**2 / lambda2**2)
     assert not (r0.has(omega0) or r2.has(omega0) or r2.has(k))

@@ -57,6 +57,7 @@ __all__ = [
     "check",
     "compare",
     "formula",
+    "is_zero",
     "not_derived",
     "numeric_value",
 ]
@@ -111,7 +112,8 @@ def _register(f: Formula) -> Formula:
 
 def formula(equation: str, quantity: str, *, printed: Callable[[], Any],
             samples: Sequence[Sample] = (), implementation: Callable[[Sample], Any] | None = None,
-            note: str = "", slow: bool = False, simplify: bool = True):
+            note: str = "", slow: bool = False,
+            simplify: bool = True) -> Callable[[Callable[[], Any]], Callable[[], Any]]:
     """Register the decorated zero-argument derivation (cached: derived once per process).
 
     ``printed`` returns the printed form (a sympy expression or a decimal string);
@@ -120,6 +122,31 @@ def formula(equation: str, quantity: str, *, printed: Callable[[], Any],
     ``note`` says, for an erratum, what is wrong with the printed form; ``slow``
     derivations run only when asked for; ``simplify=False`` skips straight to the
     numerical comparison (for expressions sympy cannot simplify in reasonable time).
+
+    Parameters
+    ----------
+    equation : str
+        The thesis's equation label, e.g. ``"2.30"``.
+    quantity : str
+        What the formula gives; with ``equation`` it makes the unique id.
+    printed : callable
+        Zero-argument function returning the printed form (sympy expression, or a
+        decimal string for a printed rounded number).
+    samples : sequence of mapping
+        Sample points ``{symbol name: value}`` for the numerical comparisons.
+    implementation : callable, optional
+        Function of a sample (float values) evaluating the formula with :mod:`theory`.
+    note : str
+        For an erratum, what is wrong with the printed form.
+    slow : bool
+        Whether the derivation runs only when slow formulas are asked for.
+    simplify : bool
+        Whether ``simplify`` is tried before the numerical comparison.
+
+    Returns
+    -------
+    callable
+        The decorator: it registers the derivation and returns it cached.
     """
     def wrap(derive: Callable[[], Any]) -> Callable[[], Any]:
         cached = cache(derive)
@@ -130,7 +157,24 @@ def formula(equation: str, quantity: str, *, printed: Callable[[], Any],
 
 
 def not_derived(equation: str, quantity: str, reason: str, *, module: str = "") -> Formula:
-    """Record a printed formula that is not derived here, and why."""
+    """Record a printed formula that is not derived here, and why.
+
+    Parameters
+    ----------
+    equation : str
+        The thesis's equation label.
+    quantity : str
+        What the formula gives.
+    reason : str
+        Why it is not derived (stored as the note).
+    module : str
+        The module recording it (usually ``__name__``).
+
+    Returns
+    -------
+    Formula
+        The registered formula (with ``derive`` None).
+    """
     return _register(Formula(equation, quantity, None, note=reason, module=module))
 
 
@@ -166,9 +210,24 @@ def _substitution(expr, sample: Sample) -> dict:
             for k, v in sample.items() if k in names}
 
 
-def numeric_value(expr, sample: Sample, digits: int = DIGITS) -> list:
+def numeric_value(expr: Any, sample: Sample, digits: int = DIGITS) -> list[mp.mpc]:
     """The elements of ``expr`` evaluated at ``sample`` with ``digits`` significant digits
-    (mpmath complex numbers). Raises ``ValueError`` if a free symbol is left unassigned."""
+    (mpmath complex numbers). Raises ``ValueError`` if a free symbol is left unassigned.
+
+    Parameters
+    ----------
+    expr : sympy expression, matrix, equality, or tuple/list of them
+        What to evaluate (an equality counts as ``lhs - rhs``).
+    sample : mapping
+        ``{symbol name: value}``; string values are read exactly (``nsimplify``).
+    digits : int
+        Significant digits of the evaluation.
+
+    Returns
+    -------
+    list of mpmath.mpc
+        The values of the elements of ``expr``, flattened.
+    """
     values = []
     for e in _elements(expr):
         e = sp.sympify(e)
@@ -194,7 +253,20 @@ def _relative_difference(a: list, b: list) -> float:
     return worst
 
 
-def _is_zero(expr) -> bool:
+def is_zero(expr: Any) -> bool:
+    """Whether sympy shows ``expr`` to be zero (directly, expanded, or simplified).
+
+    Parameters
+    ----------
+    expr : Any
+        A sympy expression (or anything ``sympify`` accepts).
+
+    Returns
+    -------
+    bool
+        True if ``expr``, ``expand(expr)`` or ``simplify(expr)`` is 0; False otherwise,
+        including when ``simplify`` fails.
+    """
     expr = sp.sympify(expr)
     if expr == 0 or sp.expand(expr) == 0:
         return True
@@ -209,9 +281,27 @@ def _decimal_places(text: str) -> int:
     return -exponent if isinstance(exponent, int) else 0
 
 
-def compare(derived, printed, samples: Sequence[Sample] = (), *,
+def compare(derived: Any, printed: Any, samples: Sequence[Sample] = (), *,
             simplify: bool = True) -> Comparison:
-    """Compare a derived expression with a printed one (see the module doc)."""
+    """Compare a derived expression with a printed one (see the module doc).
+
+    Parameters
+    ----------
+    derived : sympy expression, matrix, or tuple/list of them
+        The derived form.
+    printed : sympy expression, matrix, tuple/list of them, or str
+        The printed form; a string is a printed rounded decimal.
+    samples : sequence of mapping
+        Sample points ``{symbol name: value}`` for the numerical comparison (the first
+        one for a decimal).
+    simplify : bool
+        Whether ``simplify`` is tried before the numerical comparison.
+
+    Returns
+    -------
+    Comparison
+        Whether the forms agree, by which method, and the largest relative difference.
+    """
     if isinstance(printed, str):        # a printed rounded decimal
         sample = samples[0] if samples else {}
         value = numeric_value(derived, sample)
@@ -225,7 +315,7 @@ def compare(derived, printed, samples: Sequence[Sample] = (), *,
     d, p = _elements(derived), _elements(printed)
     if len(d) != len(p):
         return Comparison(False, "shape", float("inf"))
-    if simplify and all(_is_zero(x - y) for x, y in zip(d, p, strict=True)):
+    if simplify and all(is_zero(x - y) for x, y in zip(d, p, strict=True)):
         return Comparison(True, "simplify", 0.0)
     if not samples:
         raise ValueError("simplify could not show the two forms equal and there are no "
@@ -291,7 +381,18 @@ def _implementation_check(f: Formula, derived) -> tuple[str, float | None]:
 
 
 def check(f: Formula) -> Result:
-    """Derive ``f``, compare it with the printed form and the implementation."""
+    """Derive ``f``, compare it with the printed form and the implementation.
+
+    Parameters
+    ----------
+    f : Formula
+        A registered formula.
+
+    Returns
+    -------
+    Result
+        Its status (``confirmed``, ``erratum`` or ``not-derived``) and the comparisons.
+    """
     start = time.perf_counter()
     if f.derive is None:
         return Result(f.equation, f.quantity, f.module, "not-derived", "", "", "-", None, None,

@@ -83,7 +83,7 @@ def test_the_local_coefficient_matches_theory_parameters():
 @pytest.mark.parametrize("k, a, b", [(0, 0, 1), (3, 1, 0), (2, 2, 0), (4, 0, 2), (2, 1, 1),
                                      (5, 1, 1), (-1, 0, 1)])
 def test_log_moments_against_mpmath(k, a, b):
-    exact = _float(C._moment(k, a, b))
+    exact = _float(C.unit_integral(s**k * sp.log(s) ** a * sp.log(1 - s) ** b))
     with mp.workdps(30):
         quad = mp.quad(lambda t: t**k * mp.log(t) ** a * mp.log(1 - t) ** b, [0, 0.5, 1])
     assert exact == pytest.approx(float(quad), rel=1e-14)   # mpmath at 30 digits
@@ -100,7 +100,7 @@ def test_S_of_a_polynomial_is_its_legendre_eigenvalue():
 def test_P_moment_matches_quadrature_of_its_definition():
     # theory.operators.P integrates the definition (4.10) numerically (float64)
     g = s**4 * sp.log(s) + (1 - s) ** 3
-    exact = _float(C._P_moment(C.ZETA_S, g))
+    exact = _float(C.P_moment(C.ZETA_S, g))
     f, f_s = sp.lambdify(s, g, "numpy"), sp.lambdify(s, sp.diff(g, s), "numpy")
     x, w = npleg.leggauss(200)
     t = (x + 1) / 2
@@ -113,7 +113,7 @@ def test_P_moment_matches_quadrature_of_its_definition():
 # ----------------------------------------------------------------------------------------
 def test_h_solves_the_boundary_value_problem_of_C10():
     h = C.h()
-    fourth = C._in_s(C.deflection_fourth_derivative() / sp.sin(C.theta0))
+    fourth = C.in_s(C.deflection_fourth_derivative() / sp.sin(C.theta0))
     assert sp.cancel(sp.diff(h, s, 4) - fourth) == 0
     for end in (0, 1):                       # free ends (the far end s = 1 is not imposed)
         assert C.value_at(sp.diff(h, s, 2), end) == 0
@@ -157,7 +157,7 @@ def test_h_against_mpmath_quadrature_of_the_boundary_value_problem():
 # ----------------------------------------------------------------------------------------
 def test_the_moment_representer_gives_J0():
     # int w h'''' = int (s - 1/2) h_s for the free-ended h: the same J0 two ways
-    fourth = C._in_s(C.deflection_fourth_derivative() / sp.sin(C.theta0))
+    fourth = C.in_s(C.deflection_fourth_derivative() / sp.sin(C.theta0))
     assert sp.simplify(C.unit_integral(C.moment_representer() * fourth)
                        - C.J_integrals()[0]) == 0
 
@@ -297,7 +297,7 @@ def test_the_rotation_coefficients_against_the_finite_c0_galerkin_solution():
     b = J1 + J2 + J3 is 8 times larger."""
     a, b = _large_c0_fit(60, "nonlocal")
     derived_a, derived_b = (float(v) / 6 for v in C.consistent_coefficients())
-    thesis_b = _float(C._thesis_coefficients()[1]) / 6
+    thesis_b = _float(C.rate_correction_decimal()) / 6
     assert a == pytest.approx(derived_a, rel=1e-5)     # 5e-7 off at degree 60
     assert b == pytest.approx(derived_b, rel=1.5e-2)
     assert abs(thesis_b - b) > 5 * abs(b)

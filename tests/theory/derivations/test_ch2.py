@@ -245,7 +245,7 @@ def test_mobility_inverse_and_square_roots_numerically(rng):
     t = rng.standard_normal(3)
     t /= np.linalg.norm(t)
     c = float(np.log(1e4))
-    subs = {ch2.c: c, **dict(zip(ch2._TANGENT, t, strict=True))}
+    subs = {ch2.c: c, **dict(zip(ch2.TANGENT, t, strict=True))}
     mobility = (c + 1) * np.eye(3) + (c - 3) * np.outer(t, t)
     inverse = np.array(ch2.inverse_mobility().subs(subs), dtype=float)
     assert np.allclose(mobility @ inverse, np.eye(3), rtol=0, atol=1e-12)
@@ -257,10 +257,10 @@ def test_mobility_inverse_and_square_roots_numerically(rng):
 
 def test_tension_equation_detects_a_wrong_coefficient():
     # the comparison must fail if a printed coefficient were changed: (7c - 5) -> (7c - 3)
-    printed = ch2._printed_tension_equation(True, True)
+    printed = FORMULAS["2.12: tension equation (Brownian, non-local)"].printed()
     assert registry.compare(ch2.tension_equation(), printed).equal
-    wrong = printed.lhs - printed.rhs - 2 * ch2._xx(2, 4)
-    assert not registry._is_zero(ch2.tension_equation() - wrong)
+    wrong = printed.lhs - printed.rhs - 2 * ch2.xx(2, 4)
+    assert not registry.is_zero(ch2.tension_equation() - wrong)
 
 
 def test_rod_tension_solves_the_printed_tension_equation():
@@ -316,7 +316,7 @@ def test_threshold_galerkin_against_the_fem_solver():
 def test_stationary_density_is_normalized():
     # mpmath quadrature (30 digits) of the derived density over [0, inf) at both samples
     density = FORMULAS["2.50: stationary density of the amplitude"].derive()
-    for point in ch2._DENSITY_POINTS:
+    for point in ch2.DENSITY_POINTS:
         sub = {sym: sp.nsimplify(point[sym.name]) for sym in density.free_symbols
                if sym.name != "a"}
         f = sp.lambdify(ch2.a, density.subs(sub), "mpmath")

@@ -101,7 +101,8 @@ def test_a_wrong_printed_form_is_detected():
 
 def test_thresholds_are_ascending_and_the_first_is_1478():
     # derived by the series shooting; 1477.98 to the printed 4 digits (thesis sec. 3.1)
-    first, second, third = (float(v) for v in ch3._thresholds())
+    first, second, third = (float(v) for v in (ch3.first_threshold(), ch3.second_threshold(),
+                                                ch3.third_threshold()))
     assert first < second < third
     assert round(first) == 1478
     assert round(second, -2) == 7000 and round(third, -3) == 17000
