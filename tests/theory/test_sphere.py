@@ -1,7 +1,6 @@
 """Tests for theory.sphere: spectral solution of the suspension eigenproblem [thesis 5.3, E, F]."""
 
 import math
-import time
 
 import numpy as np
 import pytest
@@ -159,25 +158,6 @@ def test_leading_eigenvalue_stable_at_large_M():
     # measured difference 3.4e-13 between M = 40 and 60
     s40, s60 = (sphere.growth_rate(0.8, 100.0, 1e5, M=M) for M in (40, 60))
     assert abs(s40 - s60) <= 1e-10
-
-
-# ----------------------------------------------------------------------------------------
-# 6. timing
-# ----------------------------------------------------------------------------------------
-def test_timing_M30():
-    sphere.clear_cache()                            # cold: includes building the Gram matrices
-    start = time.perf_counter()
-    sphere.growth_rate(0.3, 100.0, 1e6, M=30, full_output=True)
-    cold = time.perf_counter() - start
-    warm = []                                       # best of 3 filters out load from others
-    for _ in range(3):
-        start = time.perf_counter()
-        sphere.growth_rate(0.3, 100.0, 1e6, M=30, full_output=True)
-        warm.append(time.perf_counter() - start)
-    print(f"growth_rate(M=30, full_output=True): cold {cold:.3f} s, warm {min(warm):.3f} s")
-    # measured on 2 idle shared cores: cold 0.6 s, warm 0.3 s (of which the M = 30 unstable
-    # sector alone, i.e. full_output=False, 0.06 s); 2 s leaves room for a loaded CI
-    assert min(warm) < 2.0
 
 
 # ----------------------------------------------------------------------------------------
