@@ -41,6 +41,8 @@ __all__ = [
     "INTEGER_MAX",
     "THICKNESS_NAMES",
     "ParameterTypeError",
+    "require_bool",
+    "require_broadcastable",
     "Slenderness",
     "log_slenderness",
     "ThicknessProfile",
@@ -164,6 +166,47 @@ def require_finite(name: str, value: Any) -> np.ndarray:
 
 def _interval_text(low: float, high: float, low_open: bool, high_open: bool) -> str:
     return f"{'(' if low_open else '['}{low:g}, {high:g}{')' if high_open else ']'}"
+
+
+def require_bool(name: str, value: Any) -> bool:
+    """Validate a flag: ``True`` or ``False`` (numpy booleans too, no other truthy values).
+
+    Parameters
+    ----------
+    name : str
+        Parameter name, for the message.
+    value : object
+        The value to check.
+
+    Returns
+    -------
+    bool
+        ``value`` as a Python bool.
+    """
+    if not isinstance(value, (bool, np.bool_)):
+        raise ParameterTypeError(f"{name} = {value!r} is not one of [False, True]")
+    return bool(value)
+
+
+def require_broadcastable(**named: Any) -> tuple[int, ...]:
+    """The broadcast shape of the named arrays; ``ValueError`` naming them if there is none.
+
+    Parameters
+    ----------
+    **named : array_like
+        The arrays, by parameter name.
+
+    Returns
+    -------
+    tuple of int
+        Their common broadcast shape.
+    """
+    try:
+        return np.broadcast_shapes(*(np.shape(v) for v in named.values()))
+    except ValueError:
+        shapes = ", ".join(f"{k}: {np.shape(v)}" for k, v in named.items())
+        raise ValueError(f"{' and '.join(named)} have shapes that do not broadcast together "
+                         f"({shapes})") from None
 
 
 def require_scalar(name: str, value: Any) -> float:

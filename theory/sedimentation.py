@@ -62,8 +62,9 @@ from theory.exact_polynomials import (
 from theory.parameters import (
     EPSILON_RANGE,
     STIFFNESS_PROFILES,
-    ParameterTypeError,
     log_slenderness,
+    require_bool,
+    require_broadcastable,
     require_choice,
     require_finite,
     require_in_range,
@@ -110,22 +111,6 @@ _STIFFNESS_POLY = {"uniform-material": (Fraction(1), Fraction(0), Fraction(-8), 
 
 def _require_stiffness(stiffness):
     return require_choice("stiffness", stiffness, STIFFNESS_PROFILES)
-
-
-def _require_bool(name, value):
-    if not isinstance(value, (bool, np.bool_)):
-        raise ParameterTypeError(f"{name} = {value!r} is not one of [False, True]")
-    return bool(value)
-
-
-def _broadcast(**named):
-    """The broadcast shape of the named arrays; ``ValueError`` naming them if there is none."""
-    try:
-        return np.broadcast_shapes(*(np.shape(v) for v in named.values()))
-    except ValueError:
-        shapes = ", ".join(f"{k}: {np.shape(v)}" for k, v in named.items())
-        raise ValueError(f"{' and '.join(named)} have shapes that do not broadcast together "
-                         f"({shapes})") from None
 
 
 def require_beta(beta: ArrayLike) -> np.ndarray:
@@ -234,7 +219,7 @@ def deflection(s: ArrayLike, theta: ArrayLike, beta: ArrayLike,
     theta = require_finite("theta", theta)
     beta = require_beta(beta)
     h = shape(s, stiffness)
-    _broadcast(s=h, theta=theta, beta=beta)
+    require_broadcastable(s=h, theta=theta, beta=beta)
     with np.errstate(over="ignore"):          # +-inf only where the value overflows
         return (h * np.sin(theta) / beta)[()]
 
@@ -278,7 +263,7 @@ def terminal_max_deflection(beta: ArrayLike, stiffness: str,
     """
     beta = require_beta(beta)
     h0 = float(_shape_end(_require_stiffness(stiffness)))
-    if _require_bool("length_preserving", length_preserving):
+    if require_bool("length_preserving", length_preserving):
         return (h0 / _scaled_length(beta, stiffness))[()]
     with np.errstate(over="ignore"):          # inf only for subnormal beta (exact rounding)
         return (h0 / beta)[()]
@@ -484,7 +469,7 @@ def rotation_rate(theta: ArrayLike, beta: ArrayLike, epsilon: ArrayLike,
     theta = require_finite("theta", theta)
     beta = require_beta(beta)
     _, A = _coefficients(epsilon, stiffness)
-    _broadcast(theta=theta, beta=beta, epsilon=A)
+    require_broadcastable(theta=theta, beta=beta, epsilon=A)
     with np.errstate(over="ignore"):          # +-inf only where the value overflows
         return (A * np.sin(theta) * np.cos(theta) / beta)[()]
 
@@ -495,7 +480,7 @@ def _kinematics(t, theta0, beta, epsilon, stiffness):
     theta0 = require_finite("theta0", theta0)
     beta = require_beta(beta)
     c, A = _coefficients(epsilon, stiffness)
-    _broadcast(t=t, theta0=theta0, beta=beta, epsilon=A)
+    require_broadcastable(t=t, theta0=theta0, beta=beta, epsilon=A)
     with np.errstate(over="ignore"):   # kt = +-inf is handled exactly below
         kt = A * t / beta
     # tan(theta) = tan(theta0) e^{kt} [eq. 4.39]: direction (cos0 b, sin0 a) up to scale;
@@ -688,7 +673,7 @@ def trajectory_depth(X: ArrayLike, theta0: ArrayLike, beta: ArrayLike, epsilon: 
                          "the path of a vertical filament is the line X = 0")
     beta = require_beta(beta)
     c, A = _coefficients(epsilon, stiffness)
-    _broadcast(X=X, theta0=theta0, beta=beta, epsilon=A)
+    require_broadcastable(X=X, theta0=theta0, beta=beta, epsilon=A)
     with np.errstate(over="ignore"):       # an infinite delta fails the range check
         delta = X / beta * (A / (c - 3.0))     # X / K, K = beta (c-3) / A
     phi = theta0 + delta
@@ -742,7 +727,7 @@ def terminal_drift(beta: ArrayLike, theta0: ArrayLike, epsilon: ArrayLike,
     theta0 = require_in_range("theta0", theta0, -np.pi / 2, np.pi / 2,
                               low_open=False, high_open=False)
     c, A = _coefficients(epsilon, stiffness)
-    _broadcast(beta=beta, theta0=theta0, epsilon=A)
+    require_broadcastable(beta=beta, theta0=theta0, epsilon=A)
     return _drift_scale(beta, c, A, np.sign(theta0) * (np.pi / 2) - theta0)[()]
 
 
@@ -768,7 +753,7 @@ def cloud_drift_mean(beta: ArrayLike, epsilon: ArrayLike, stiffness: str) -> np.
     """
     beta = require_beta(beta)
     c, A = _coefficients(epsilon, stiffness)
-    _broadcast(beta=beta, epsilon=A)
+    require_broadcastable(beta=beta, epsilon=A)
     return _drift_scale(beta, c, A, (np.pi - 2.0) / 2.0)[()]
 
 
@@ -790,7 +775,7 @@ def cloud_drift_variance(beta: ArrayLike, epsilon: ArrayLike,
     """
     beta = require_beta(beta)
     c, A = _coefficients(epsilon, stiffness)
-    _broadcast(beta=beta, epsilon=A)
+    require_broadcastable(beta=beta, epsilon=A)
     with np.errstate(over="ignore"):      # (sqrt(pi - 3) K)^2: inf only if the value is
         return (_drift_scale(beta, c, A, np.sqrt(np.pi - 3.0)) ** 2)[()]
 
@@ -818,7 +803,7 @@ def leading_order_velocity(theta: ArrayLike, epsilon: ArrayLike) -> Velocity:
     """
     theta = require_finite("theta", theta)
     c = log_slenderness(epsilon)
-    _broadcast(theta=theta, epsilon=c)
+    require_broadcastable(theta=theta, epsilon=c)
     st, ct = np.sin(theta), np.cos(theta)
     return Velocity(((c - 3.0) * st * ct)[()], (-2.0 * (c - 1.0) * ct**2 - (c + 1.0) * st**2)[()])
 
@@ -842,5 +827,5 @@ def leading_order_tension(s: ArrayLike, theta: ArrayLike) -> np.ndarray | float:
     """
     s = require_in_range("s", s, 0.0, 1.0, low_open=False, high_open=False)
     theta = require_finite("theta", theta)
-    _broadcast(s=s, theta=theta)
+    require_broadcastable(s=s, theta=theta)
     return (s * (1.0 - 2.0 * s) * (1.0 - s) * np.cos(theta))[()]

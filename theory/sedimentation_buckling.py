@@ -54,12 +54,13 @@ from theory.parameters import (
     STIFFNESS_PROFILES,
     ParameterTypeError,
     log_slenderness,
+    require_broadcastable,
     require_choice,
     require_in_range,
     require_integers,
     require_positive,
 )
-from theory.sedimentation import _broadcast, require_beta
+from theory.sedimentation import require_beta
 
 __all__ = [
     "HALVES", "GROWTH_RATE_FORMS",
@@ -165,7 +166,7 @@ def _half_moment(p, d, a, b):
 def _coupling(operator, k, m, half):
     a, b = HALVES[_require_half(half)]
     k, m = _require_integers("k", k), _require_integers("m", m)
-    shape = _broadcast(k=k, m=m)
+    shape = require_broadcastable(k=k, m=m)
     k, m = np.broadcast_to(k, shape), np.broadcast_to(m, shape)
     out = np.zeros(k.shape, dtype=complex)
     for j, cj in _OPERATORS[operator].items():
@@ -243,7 +244,7 @@ def tension_coupling_printed(k: ArrayLike, m: ArrayLike) -> np.ndarray | complex
         The printed :math:`a_{km}`.
     """
     k, m = _require_integers("k", k), _require_integers("m", m)
-    shape = _broadcast(k=k, m=m)
+    shape = require_broadcastable(k=k, m=m)
     k, m = np.broadcast_to(k, shape), np.broadcast_to(m, shape)
     d = np.where(m == k, 1.0, m - k)
     return np.where(m == k, -(np.pi * k) ** 2 + 0j,
@@ -268,7 +269,7 @@ def bending_coupling_printed(k: ArrayLike, m: ArrayLike) -> np.ndarray | complex
         The printed :math:`b_{km}`.
     """
     k, m = _require_integers("k", k), _require_integers("m", m)
-    shape = _broadcast(k=k, m=m)
+    shape = require_broadcastable(k=k, m=m)
     k, m = np.broadcast_to(k, shape), np.broadcast_to(m, shape)
     d = np.where(m == k, 1.0, m - k)
     C = 128 * (m**4 * (3 + 3j * d * np.pi + 1j * d**3 * np.pi**3) / d**4
@@ -389,7 +390,7 @@ def growth_rate(k: ArrayLike, beta: ArrayLike, epsilon: ArrayLike = 0.01, *, hal
     c = log_slenderness(epsilon)
     half, stiffness = _require_half(half), _require_stiffness(stiffness)
     require_choice("form", form, GROWTH_RATE_FORMS)
-    _broadcast(k=k, beta=beta, epsilon=c)
+    require_broadcastable(k=k, beta=beta, epsilon=c)
     if form == "printed-full" and half == "leading":
         raise ValueError("form = 'printed-full' is not one of the forms printed for the "
                          "leading half: use 'full' or 'printed-approximate' [thesis 4.66-4.67]")
@@ -533,7 +534,7 @@ def max_growth_wavenumber(beta: ArrayLike, epsilon: ArrayLike = 0.01, *, stiffne
     require_choice("form", form, ("full", "approximate"))
     bt = _reduced_beta(beta, stiffness)
     c = log_slenderness(epsilon)
-    _broadcast(beta=bt, epsilon=c)
+    require_broadcastable(beta=bt, epsilon=c)
     drop = _LOG_DROPPED_TENSION if form == "full" else 0.0
 
     def one(bt1, c1):

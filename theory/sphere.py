@@ -64,7 +64,7 @@ import functools
 import math
 import time
 from collections.abc import Callable
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 from scipy import linalg, special
@@ -100,6 +100,9 @@ __all__ = [
     "surface_divergence",
     "fk_quadrature_rule",
     "clear_cache",
+    "OrientationRule",
+    "FkRule",
+    "QUADRATURE_MAX",
 ]
 
 #: Valid truncation degrees M (cost O(M^6 / 8): 0.05 s at M = 30, about an hour at 200).
@@ -227,7 +230,7 @@ def _product_rule(n_u, n_f, half_width=1.0):
     return nodes, weights
 
 
-def orientation_quadrature(n: int) -> tuple[np.ndarray, np.ndarray]:
+def orientation_quadrature(n: int) -> OrientationRule:
     r"""Product rule on the unit sphere: Gauss-Legendre(``n``) in :math:`u = \cos\theta` times
     the trapezoidal rule with ``2n`` points in :math:`\varphi` [thesis appendix E].
 
@@ -240,13 +243,12 @@ def orientation_quadrature(n: int) -> tuple[np.ndarray, np.ndarray]:
 
     Returns
     -------
-    nodes : ndarray
-        Shape ``(2 n^2, 3)``: unit vectors :math:`\boldsymbol p`.
-    weights : ndarray
-        Shape ``(2 n^2,)``, summing to :math:`4\pi`.
+    OrientationRule
+        ``(nodes, weights)``: unit vectors :math:`\boldsymbol p` of shape ``(2 n^2, 3)``
+        and weights of shape ``(2 n^2,)`` summing to :math:`4\pi`.
     """
     n = require_integer("n", n, 1, QUADRATURE_MAX, why="number of Gauss-Legendre nodes")
-    return _product_rule(n, 2 * n)
+    return OrientationRule(*_product_rule(n, 2 * n))
 
 
 def surface_divergence(jacobian: Callable[[np.ndarray], Any], p: Any) -> np.ndarray:
@@ -313,6 +315,35 @@ def _sector_basis(M, parity, trig):
     return ls, ms
 
 
+@dataclasses.dataclass(frozen=True)
+class _SectorStructure:
+    """Parameter-independent pieces of one sector matrix (read-only arrays): the basis
+    degrees ``ls``, orders ``ms``, ``l(l+1)`` (``lap``) and the Gram-type matrices of the
+    flexibility, anisotropic-drag and advection terms."""
+
+    ls: np.ndarray
+    ms: np.ndarray
+    lap: np.ndarray
+    flex: np.ndarray
+    aniso: np.ndarray
+    adv_eo: np.ndarray
+    adv_oe: np.ndarray
+
+
+class OrientationRule(NamedTuple):
+    """A quadrature rule on the unit sphere: unit vectors ``nodes`` (n, 3) and ``weights``."""
+
+    nodes: np.ndarray
+    weights: np.ndarray
+
+
+class FkRule(NamedTuple):
+    """Gauss-Legendre rule of the F_k column: ``n_u`` nodes on ``|u| <= half_width``."""
+
+    n_u: int
+    half_width: float
+
+
 def clear_cache() -> None:
     """Forget the cached parameter-independent Gram matrices (per truncation ``M``).
 
@@ -326,7 +357,7 @@ def clear_cache() -> None:
 
 
 @functools.lru_cache(maxsize=16)
-def _sector_structure(M: int, parity: int, trig: str) -> dict[str, np.ndarray]:
+def _sector_structure(M: int, parity: int, trig: str) -> _SectorStructure:
     """Parameter-independent pieces of one sector matrix (read-only arrays)."""
     ls, ms = _sector_basis(M, parity, trig)
     u, w = np.polynomial.legendre.leggauss(M + 4)
@@ -354,14 +385,14 @@ def _sector_structure(M: int, parity: int, trig: str) -> dict[str, np.ndarray]:
     odd = (ms % 2 == 1)
     adv_eo = np.where(~odd[:, None] & odd[None, :], adv, 0.0)     # even row, odd column
     adv_oe = np.where(odd[:, None] & ~odd[None, :], adv, 0.0)     # odd row, even column
-    out = dict(ls=ls, ms=ms, lap=(ls * (ls + 1)).astype(float), flex=flex, aniso=aniso,
-               adv_eo=adv_eo, adv_oe=adv_oe)
-    for a in out.values():
-        a.flags.writeable = False
+    out = _SectorStructure(ls=ls, ms=ms, lap=(ls * (ls + 1)).astype(float), flex=flex,
+                           aniso=aniso, adv_eo=adv_eo, adv_oe=adv_oe)
+    for f in dataclasses.fields(out):
+        getattr(out, f.name).flags.writeable = False
     return out
 
 
-def fk_quadrature_rule(M: int, eta: float, fk_nodes: int | None = None) -> tuple[int, float]:
+def fk_quadrature_rule(M: int, eta: float, fk_nodes: int | None = None) -> FkRule:
     r"""The Gauss-Legendre rule for the :math:`F_k` column [thesis eq. 5.26].
 
     The integrand is :math:`e^{-2\eta u^2}` times a polynomial of degree :math:`\le M + 4`;
@@ -379,15 +410,14 @@ def fk_quadrature_rule(M: int, eta: float, fk_nodes: int | None = None) -> tuple
 
     Returns
     -------
-    n_u : int
-        Number of nodes.
-    half_width : float
-        The rule covers :math:`|u| \le` ``half_width`` :math:`= \min(1, 9/\sqrt{2\eta})`.
+    FkRule
+        ``(n_u, half_width)``: the number of nodes and the half-width
+        :math:`\min(1, 9/\sqrt{2\eta})` of the covered :math:`|u|` range.
     """
     M = require_integer("M", M, M_RANGE[0], M_RANGE[1] + 6)
     eta = float(require_in_range("eta", eta, 0.0, ETA_MAX, low_open=False, high_open=False))
     n_u = M + 64 if fk_nodes is None else require_integer("fk_nodes", fk_nodes, M + 4, 10_000)
-    return n_u, (min(1.0, 9.0 / math.sqrt(2.0 * eta)) if eta > 0 else 1.0)
+    return FkRule(n_u, min(1.0, 9.0 / math.sqrt(2.0 * eta)) if eta > 0 else 1.0)
 
 
 def _fk_profile(u: np.ndarray, eta: float) -> np.ndarray:
@@ -400,16 +430,16 @@ def _sector_matrix(P: _Problem, parity: int, trig: str) -> np.ndarray:
     S = _sector_structure(P.M, parity, trig)
     with np.errstate(over="ignore", invalid="ignore"):     # checked below
         k2 = P.k * P.k
-        L = (-(P.A / P.beta) * S["flex"] - (P.lambda2 * k2 / P.Pe) * S["aniso"]
-             + P.lambda2 * (S["adv_eo"] - k2 * S["adv_oe"]))
-        L[np.diag_indices_from(L)] -= (P.lambda1 * k2 + P.lambda3 * S["lap"]) / P.Pe
+        L = (-(P.A / P.beta) * S.flex - (P.lambda2 * k2 / P.Pe) * S.aniso
+             + P.lambda2 * (S.adv_eo - k2 * S.adv_oe))
+        L[np.diag_indices_from(L)] -= (P.lambda1 * k2 + P.lambda3 * S.lap) / P.Pe
         if parity == 0 and trig == "cos":
             # column of B_00 = 1/sqrt(4 pi): c[B_00] = sqrt(4 pi) (E.6); rows m = 1 only.
-            rows = np.flatnonzero(S["ms"] == 1)
+            rows = np.flatnonzero(S.ms == 1)
             n_u, half_width = fk_quadrature_rule(P.M, P.eta, P.fk_nodes)
             x, wx = np.polynomial.legendre.leggauss(n_u)
             u, w = half_width * x, half_width * wx
-            theta = _theta(S["ls"][rows], 1, u)
+            theta = _theta(S.ls[rows], 1, u)
             L[rows, 0] += (P.N * math.sqrt(4.0 * np.pi) * np.pi * math.sqrt(2.0)
                            * (theta @ (w * _fk_profile(u, P.eta))))
     return _require_finite_matrix(L, P)
@@ -511,9 +541,10 @@ def operator_matrix(k_star: float, beta: float, Pe: float, epsilon: float = 0.01
         fk_quadrature_rule(P.M, P.eta, fk_nodes)
     if basis == "sector":
         return _sector_matrix(P, *SECTORS[0])
-    if P.k_star == 0.0:
-        raise ValueError("k_star = 0.0 is outside the valid range (0, inf) for "
-                         "basis='complex' (F_k ~ 1/k is not rescaled there)")
+    if P.k == 0.0:
+        raise ValueError(f"k_star = {P.k_star!r} is outside the valid range for "
+                         "basis='complex': k = k_star k_m must be positive (F_k ~ 1/k is not "
+                         "rescaled there), and it is 0 (or underflows to 0 with N)")
     return _complex_matrix(P)
 
 

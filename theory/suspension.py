@@ -40,6 +40,7 @@ from .parameters import (
     ParameterTypeError,
     Slenderness,
     log_slenderness,
+    require_broadcastable,
     require_finite,
     require_in_range,
     require_positive,
@@ -76,22 +77,6 @@ def _require_scalar(name, value):
     if np.ndim(value) != 0:
         raise ParameterTypeError(f"{name} = {value!r} must be a scalar")
     return value
-
-
-def _require_bool(name, value):
-    if not isinstance(value, (bool, np.bool_)):
-        raise ParameterTypeError(f"{name} = {value!r} is not one of [False, True]")
-    return bool(value)
-
-
-def _broadcast(**named):
-    """The broadcast shape of the named arrays; ``ValueError`` naming them if there is none."""
-    try:
-        return np.broadcast_shapes(*(np.shape(v) for v in named.values()))
-    except ValueError:
-        shapes = ", ".join(f"{k}: {np.shape(v)}" for k, v in named.items())
-        raise ValueError(f"{' and '.join(named)} have shapes that do not broadcast together "
-                         f"({shapes})") from None
 
 
 class SuspensionCoefficients:
@@ -237,7 +222,7 @@ def anisotropy_parameter(Pe: ArrayLike, beta: ArrayLike,
     """
     Pe, beta = require_Pe(Pe), require_beta(beta)
     k = coefficients(epsilon)
-    _broadcast(Pe=Pe, beta=beta)
+    require_broadcastable(Pe=Pe, beta=beta)
     with np.errstate(over="ignore"):
         return (k.A / (4.0 * k.lambda3) * (Pe / beta))[()]
 
@@ -321,6 +306,6 @@ def base_state(theta: ArrayLike, eta: ArrayLike) -> np.ndarray | float:
     """
     theta = require_finite("theta", theta)
     eta = require_eta(eta)
-    _broadcast(theta=theta, eta=eta)
+    require_broadcastable(theta=theta, eta=eta)
     u = np.cos(theta)
     return (np.exp(-2.0 * (eta * u * u)) / (2.0 * math.pi * base_state_normalization(eta)))[()]

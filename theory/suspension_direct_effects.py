@@ -34,10 +34,9 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .parameters import require_in_range, require_positive
+from .parameters import require_broadcastable, require_in_range, require_positive
 from .suspension import (
     ETA_MAX,
-    _broadcast,
     anisotropy_parameter,
     coefficients,
     isotropic_scales,
@@ -118,7 +117,7 @@ def aligned_frequency(k_star: ArrayLike, beta: ArrayLike, epsilon: float = 0.01,
     alpha = _require_alpha(alpha)
     k = coefficients(epsilon)
     omega_m, k_m = isotropic_scales(epsilon, N)
-    _broadcast(k_star=k_star, beta=beta, alpha=alpha)
+    require_broadcastable(k_star=k_star, beta=beta, alpha=alpha)
     q = 2.5 * np.sin(alpha) ** 4                   # lambda2 N sin^4(alpha) / (2 omega_m^2)
     with np.errstate(over="ignore"):               # +-inf only where the value overflows
         x = k.A / (2.0 * omega_m) / beta           # x = inf (subnormal beta): growth 0
@@ -213,7 +212,7 @@ def omega_1(k_star: ArrayLike, eta: ArrayLike, epsilon: float = 0.01,
     eta = require_eta(eta)
     c = coefficients(epsilon)
     _, k_m = isotropic_scales(epsilon, N)
-    _broadcast(k_star=k_star, eta=eta)
+    require_broadcastable(k_star=k_star, eta=eta)
     j1, j2, k1, k2, l1, l2 = (f(eta) for f in (J1, J2, K1, K2, L1, L2))
     # k^2 [...] = k*^2 (3 lambda3 M + k_m^2 R): one bracket, so a huge k* gives +-inf
     bracket = (3.0 * c.lambda3 * (4.5 * l1 * j2 / j1**3 - l2 / j1**2)
@@ -254,7 +253,7 @@ def brownian_max_growth_rate(Pe: ArrayLike, eta: ArrayLike, epsilon: float = 0.0
     eta = require_eta(eta)
     c = coefficients(epsilon)
     omega_m, _ = isotropic_scales(epsilon, N)
-    _broadcast(Pe=Pe, eta=eta)
+    require_broadcastable(Pe=Pe, eta=eta)
     with np.errstate(over="ignore"):       # L1/J1 >= 6 last: inf only if the value is
         correction = c.lambda3 / (2.0 * omega_m) / Pe * (L1(eta) / J1(eta))
     return (long_wave_growth_rate(eta) - correction)[()]
@@ -294,7 +293,7 @@ def flexible_max_growth_rate(beta: ArrayLike, eta: ArrayLike, epsilon: float = 0
     eta = require_positive("eta", eta, why="at eta = 0 the fixed-eta expansion has Pe = 0")
     c = coefficients(epsilon)
     omega_m, _ = isotropic_scales(epsilon, N)
-    _broadcast(beta=beta, eta=eta)
+    require_broadcastable(beta=beta, eta=eta)
     with np.errstate(over="ignore"):       # (L1/J1)/eta ~ 4 for large eta: no overflow
         correction = c.A / (8.0 * omega_m) / beta * (L1(eta) / J1(eta) / eta)
     return (long_wave_growth_rate(eta) - correction)[()]
@@ -391,7 +390,7 @@ def regime(beta: ArrayLike, Pe: ArrayLike, epsilon: float = 0.01, N: float = 1.0
     """
     threshold = require_positive("threshold", threshold)
     brownian, flexible = direct_effect_sizes(beta, Pe, epsilon, N)
-    _broadcast(beta=flexible, Pe=brownian, threshold=threshold)
+    require_broadcastable(beta=flexible, Pe=brownian, threshold=threshold)
     eta = np.minimum(anisotropy_parameter(Pe, beta, epsilon), ETA_MAX)
     base = long_wave_growth_rate(eta) - 1.0
     b, f, e = np.broadcast_arrays(brownian > threshold, flexible > threshold,

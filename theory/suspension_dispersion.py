@@ -45,8 +45,8 @@ import numpy as np
 from numpy.typing import ArrayLike
 from scipy import integrate, optimize
 
-from .parameters import require_positive
-from .suspension import _broadcast, _require_bool, base_state_normalization, require_eta
+from .parameters import require_bool, require_broadcastable, require_positive
+from .suspension import base_state_normalization, require_eta
 from .suspension_averages import J1, J2, T_CUT, orientation_average, orientation_function
 
 __all__ = [
@@ -168,7 +168,7 @@ def long_wave_expansion(k_star: ArrayLike, eta: ArrayLike) -> np.ndarray | float
         The expansion, broadcast over ``k_star`` and ``eta`` (-inf where it overflows).
     """
     k_star = require_positive("k_star", k_star, allow_zero=True)
-    _broadcast(k_star=k_star, eta=require_eta(eta))
+    require_broadcastable(k_star=k_star, eta=require_eta(eta))
     with np.errstate(over="ignore"):
         return (long_wave_growth_rate(eta) + (long_wave_coefficient(eta) * k_star) * k_star)[()]
 
@@ -374,8 +374,8 @@ def growth_rate(k_star: ArrayLike, eta: ArrayLike, *,
     """
     k_star = require_positive("k_star", k_star, allow_zero=True)
     eta = require_eta(eta)
-    full_output = _require_bool("full_output", full_output)
-    shape = _broadcast(k_star=k_star, eta=eta)
+    full_output = require_bool("full_output", full_output)
+    shape = require_broadcastable(k_star=k_star, eta=eta)
     k_b, eta_b = np.broadcast_to(k_star, shape), np.broadcast_to(eta, shape)
     sigma = np.empty(k_b.shape)
     error = np.empty(k_b.shape)

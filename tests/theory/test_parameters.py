@@ -229,3 +229,20 @@ def test_profiles_refuse_unknown_names_and_vectorize_epsilon():
     np.testing.assert_allclose(c, -2.0 * np.log(eps), rtol=1e-15)
     assert P.thickness_profile("uniform").c_s(np.array([0.0, 1.0]), 0.01).tolist() == [
         math.inf, -math.inf]
+
+
+# -- require_bool, require_broadcastable ----------------------------------------------------
+@pytest.mark.parametrize("bad", [1, 0, "yes", None, 1.0])
+def test_require_bool_refuses_non_booleans_by_name(bad):
+    with pytest.raises(TypeError, match="full_output"):
+        P.require_bool("full_output", bad)
+
+
+def test_require_bool_accepts_numpy_booleans():
+    assert P.require_bool("flag", np.True_) is True
+
+
+def test_require_broadcastable_names_the_arrays():
+    assert P.require_broadcastable(k=np.zeros(3), eta=np.zeros((2, 1))) == (2, 3)
+    with pytest.raises(ValueError, match=r"k and eta .*k: \(3,\), eta: \(2,\)"):
+        P.require_broadcastable(k=np.zeros(3), eta=np.zeros(2))

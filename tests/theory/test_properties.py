@@ -177,6 +177,8 @@ class Case:
     xfail_valid: str | None = None       # a defect (module of another owner) found by
     xfail_invalid: str | None = None     # test_valid_inputs / test_invalid_inputs
     example: dict[str, Any] | None = None  # an input always tried (e.g. the xfail's)
+    baseline: bool = True                # check the uncorrupted call first (slow cases:
+                                         # False, when every drawn call is valid)
 
     @property
     def id(self) -> str:
@@ -189,9 +191,10 @@ def case(func: Callable, *, call: Callable | None = None, examples: int = 12,
          inf_ok: bool = False, skip_fields: tuple[str, ...] = (),
          raises: tuple[type[BaseException], ...] = (), names: dict[str, str] | None = None,
          xfail_valid: str | None = None, xfail_invalid: str | None = None,
-         example: dict[str, Any] | None = None, **params: Param) -> Case:
+         example: dict[str, Any] | None = None, baseline: bool = True,
+         **params: Param) -> Case:
     return Case(func, params, call, examples, inf_ok, skip_fields, raises, names or {},
-                xfail_valid, xfail_invalid, example)
+                xfail_valid, xfail_invalid, example, baseline)
 
 
 def _register_and_remove(**kwargs: Any) -> Any:
@@ -253,6 +256,11 @@ OWN_CASES = [
     case(parameters.require_positive, name=fixed("x"), value=POS, names={"value": "x"}),
     case(parameters.require_scalar, name=fixed("x"), value=real(vec=False),
          names={"value": "x"}),
+    case(parameters.require_bool, name=fixed("full_output"), value=flag(),
+         names={"value": "full_output"}),
+    # Shapes (3,) and (2, 1) broadcast to (2, 3); the ValueError for non-broadcasting shapes
+    # is tested in test_parameters.py.
+    case(parameters.require_broadcastable, a=fixed((0.0, 1.0, 2.0)), b=fixed(((0.0,), (1.0,)))),
     case(parameters.require_choice, name=fixed("method"), value=choice("a", "b"),
          choices=fixed(("a", "b")), names={"value": "method"}),
     case(parameters.require_integer, name=fixed("n"), value=integers(0, 10**6), low=fixed(0),
@@ -381,12 +389,15 @@ OWN_CASES = [
          examples=3),
     case(eigen_sed.sedimentation_merging_beta, epsilon=fixed(0.01, bad=(0.0, 0.7)),
          bracket=fixed((1e-4, 1e-3), bad=((1e-3, 1e-4), (0.0, 1.0), (1e-4,), "ab")),
-         resolution=fixed(32, bad=(8, 2.5)), xtol=fixed(1e-3, bad=(0.0, 1.0)), examples=1),
+         resolution=fixed(32, bad=(8, 2.5)), xtol=fixed(1e-3, bad=(0.0, 1.0)), examples=1,
+         baseline=False),
     # theory.eigen.solve, base, problem
     case(eigen_solve.solve, problem=PROBLEM, n_modes=integers(1, 4, bad=(0, 2.5, 501)),
          method=METHOD,
          rtol=positive(1e-6, 1e-3, vec=False, bad=(0.0, 1e-17, 1.0)),
-         resolution=choice(None, 16, 32, bad=(2, 2.5, 10**6)),
+         # fixed resolutions (None, the automatic one, is swept by stretched_modes)
+         resolution=Param(st.sampled_from((16, 32)), (2, 2.5, 10**6, "x", math.nan, True),
+                          generic=False),
          drift_tol=choice(None, 1e-2, bad=(0.0, -1.0)), sparse=SPARSE,
          dense_max=integers(1, 1000, bad=(0, 2.5, 10**6 + 1)), warn=flag(), examples=5),
     case(eigen_solve.raw_spectrum, problem=PROBLEM, method=METHOD,
@@ -433,15 +444,15 @@ OWN_CASES = [
          shift=shift(8000.0), examples=4),
     case(benchmark.error_table, method=METHOD, resolutions=fixed((16, 24), bad=("ab", None)),
          epsilon=fixed(0.01, bad=(0.0,)), n_modes=integers(1, 2, bad=(0, 2.5, 51)),
-         repeats=fixed(1, bad=(0,)),
-         examples=2),
+         repeats=fixed(1, bad=(0,)), examples=2, baseline=False),
     case(benchmark.reference_thresholds, epsilon=positive(1e-6, 0.4, vec=False, bad=(0.0,)),
          n_modes=integers(1, 3, bad=(0, 2.5, 51)), resolution=integers(16, 48, bad=(3, 2.5)),
          examples=3),
     case(benchmark.compare_methods, epsilon=fixed(0.01, bad=(0.7,)), n_modes=fixed(2),
          rtol=fixed(1e-8, bad=(0.0,)), fd_resolutions=fixed((64, 128), bad=(None, "ab")),
          fem_resolutions=fixed((8, 16), bad=((2,),)), galerkin_resolutions=fixed((16,)),
-         fd_target=fixed(1e-3, bad=(2.0,)), repeats=fixed(1, bad=(True,)), examples=1),
+         fd_target=fixed(1e-3, bad=(2.0,)), repeats=fixed(1, bad=(True,)), examples=1,
+         baseline=False),
 ]
 
 
@@ -663,10 +674,11 @@ def test_invalid_inputs(c: Case):
     @settings(max_examples=max(c.examples, 10), **SETTINGS)
     @given(arguments(c.params), st.data())
     def run(kwargs, data):
-        try:                                   # only corrupt calls that are valid as drawn
-            _call(c, kwargs)                   # (test_valid_inputs judges the others)
-        except Exception:
-            assume(False)
+        if c.baseline:
+            try:                               # only corrupt calls that are valid as drawn
+                _call(c, kwargs)               # (test_valid_inputs judges the others)
+            except Exception:
+                assume(False)
         name = data.draw(st.sampled_from(targets), label="parameter")
         p = c.params[name]
         bad = data.draw(st.sampled_from(p.invalid()), label="bad value")
